@@ -41,11 +41,13 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
 #include <cmath>
 #include <optional>
 #include <vector>
 
 #include "src/contact/hertz.h"
+#include "src/contact/local_jet.h"
 #include "src/contact/scalar.h"
 #include "src/geometry/groove_centres.h"
 #include "src/interactions/smooth_functions.h"
@@ -205,6 +207,83 @@ BallRaceFrame<T> ComputeBallRaceFrame(double ball_diameter, const RaceContactCon
   return fr;
 }
 
+// Traction integral over the contact ellipse (PHYSICS.md §5.4; the quadrature of the header
+// comment), in the right-handed contact frame (t_r, t_s, n) at P0. The slip at a point P is
+// exactly Δv(P) = Δv(P0) + Δω × (P − P0) (both surfaces are rigid-body fields), so the integral
+// depends on 11 scalars only:
+//   x = [Δv(P0) (3), Δω = ω_b − ω_R (3), a, b, p_max, |u_r|, h]   (frame components, SI)
+// and returns [F on the ball (3), its moment about P0 (3), Σ|dF·Δv| [W], Σ dQ |Δv| [N m/s]].
+// Templated on the scalar S of x (double, or a Jet of x itself: ChainThroughLocalJet).
+inline constexpr int kTractionInputs = 11;
+inline constexpr int kTractionOutputs = 8;
+
+template <typename S>
+std::array<S, kTractionOutputs> IntegrateTraction(const BallRaceConstants& k,
+                                                  const RaceContactConstants& race,
+                                                  const std::array<S, kTractionInputs>& x) {
+  using std::abs;
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const Vec3<S> slip_p0(x[0], x[1], x[2]);
+  const Vec3<S> rel_omega(x[3], x[4], x[5]);
+  const S& a = x[6];
+  const S& b = x[7];
+  const S& p_max = x[8];
+  const S& abs_ur = x[9];
+  const S& film = x[10];
+  const Lubricant& lub = *k.lubricant;
+  const S temperature(race.temperature);
+  const double f = race.curvature_factor;
+  const double r_d = 2.0 * f * k.ball_diameter / (2.0 * f + 1.0);
+  const EllipseQuadrature& quad = k.quadrature;
+  const double eps2 = k.options.slip_regularization * k.options.slip_regularization;
+  const S load_scale = p_max * a * b;
+  std::array<S, kTractionOutputs> out;
+  out.fill(S(0.0));
+  for (size_t i = 0; i < quad.strip_abscissa.size(); ++i) {
+    const double xi = quad.strip_abscissa[i];
+    // Strip centre relative to P0 and the surface normal there: on the transverse arc of
+    // radius R_d centred at P0 − R_d n (conformal), or in the tangent plane.
+    Vec3<S> centre(S(0.0), a * xi, S(0.0));
+    Vec3<S> normal(S(0.0), S(0.0), S(1.0));
+    if (k.options.conformal_surface) {
+      const S phi = a * xi / r_d;
+      const S c = cos(phi), s = sin(phi);
+      centre = Vec3<S>(S(0.0), r_d * s, r_d * (c - 1.0));
+      normal = Vec3<S>(S(0.0), s, c);
+    }
+    const double strip_shape = std::sqrt(1.0 - xi * xi);
+    const S half_width = b * strip_shape;
+    for (size_t m = 0; m < quad.point_abscissa.size(); ++m) {
+      const double t = quad.point_abscissa[m];
+      Vec3<S> offset = centre;  // P − P0
+      offset(0) = half_width * t;
+      const S d_load = load_scale * ((strip_shape * strip_shape) * quad.strip_weight[i] *
+                                     quad.point_weight[m]);
+      // Local Hertz pressure; the code-3 law may ask for the one-point mean 2 p_max/3.
+      const S local_pressure = p_max * (strip_shape * std::sqrt(1.0 - t * t));
+      const S pressure = lub.traction_model == TractionModel::kCode3Candidate
+                             ? Code3EvaluationPressure(lub.code3, local_pressure, p_max)
+                             : local_pressure;
+      const Vec3<S> raw = slip_p0 + rel_omega.cross(offset);
+      const Vec3<S> slip = raw - normal * normal.dot(raw);
+      const S slip_speed = sqrt(slip.squaredNorm() + eps2);
+      const S kappa =
+          TractionCoefficient(lub, k.dry_curve, slip_speed, pressure, temperature, abs_ur, film);
+      const Vec3<S> d_force = -(kappa * d_load / slip_speed) * slip;
+      const Vec3<S> d_moment = offset.cross(d_force);
+      for (int c = 0; c < 3; ++c) {
+        out[c] += d_force(c);
+        out[3 + c] += d_moment(c);
+      }
+      out[6] += abs(d_force.dot(slip));
+      out[7] += d_load * slip_speed;
+    }
+  }
+  return out;
+}
+
 // Contact of one ball with one race.
 // `with_traction = false` skips the traction integral (normal force, film and kinematics only),
 // e.g. for the race-control quasi-static hypotheses.
@@ -333,45 +412,23 @@ BallRaceContact<T> EvaluateBallRace(const BallRaceConstants& k, const RaceContac
     out.film = out.thermal_factor * out.starvation_factor * out.isothermal_film;
 
     if (k.options.traction && with_traction) {
-      const double r_d = 2.0 * f * d_ball / (2.0 * f + 1.0);
-      const EllipseQuadrature& quad = k.quadrature;
-      const double eps2 = k.options.slip_regularization * k.options.slip_regularization;
-      for (size_t i = 0; i < quad.strip_abscissa.size(); ++i) {
-        const double xi = quad.strip_abscissa[i];
-        Vec3<T> normal_k = n;
-        Vec3<T> strip_centre = p0 + (contact.semi_major_axis * xi) * t_s;
-        if (k.options.conformal_surface) {  // on the arc through P0 with centre P0 − R_d n
-          const T phi = contact.semi_major_axis * xi / r_d;
-          normal_k = cos(phi) * n + sin(phi) * t_s;
-          strip_centre = p0 + r_d * ((cos(phi) - 1.0) * n + sin(phi) * t_s);
-        }
-        const double strip_shape = std::sqrt(1.0 - xi * xi);
-        for (size_t m = 0; m < quad.point_abscissa.size(); ++m) {
-          const double t = quad.point_abscissa[m];
-          const Vec3<T> p = strip_centre + (contact.semi_minor_axis * strip_shape * t) * t_r;
-          const T d_load = contact.max_pressure * contact.semi_major_axis *
-                           contact.semi_minor_axis * (strip_shape * strip_shape) *
-                           quad.strip_weight[i] * quad.point_weight[m];
-          // Local Hertz pressure; the code-3 law may ask for the one-point mean 2 p_max/3.
-          const T local_pressure = contact.max_pressure * strip_shape * std::sqrt(1.0 - t * t);
-          const T pressure =
-              lub.traction_model == TractionModel::kCode3Candidate
-                  ? Code3EvaluationPressure(lub.code3, local_pressure, contact.max_pressure)
-                  : local_pressure;
-          const Vec3<T> raw = v_ball(p) - v_race(p);
-          const Vec3<T> slip = raw - normal_k * normal_k.dot(raw);
-          const T slip_speed = sqrt(slip.squaredNorm() + eps2);
-          const T kappa = TractionCoefficient(lub, k.dry_curve, slip_speed, pressure, temperature,
-                                              abs_ur, out.film);
-          const Vec3<T> d_force = -(kappa * d_load / slip_speed) * slip;
-          traction += d_force;
-          traction_moment_ball += (p - b).cross(d_force);
-          traction_moment_race += (p - rs.pose.position).cross(-d_force);
-          out.power_loss += abs(d_force.dot(slip));
-          out.load_slip += d_load * slip_speed;
-        }
-      }
-      const T centre_slip = sqrt(slip_centre.squaredNorm() + eps2);
+      // In the contact frame (t_r, t_s, n) at P0; Jacobians chain through a Jet of its inputs.
+      const std::array<T, kTractionInputs> in = {
+          slip_centre_raw.dot(t_r), slip_centre_raw.dot(t_s), slip_centre_raw.dot(n),
+          rel_omega.dot(t_r),       rel_omega.dot(t_s),       rel_omega.dot(n),
+          contact.semi_major_axis,  contact.semi_minor_axis,  contact.max_pressure,
+          abs_ur,                   out.film};
+      const std::array<T, kTractionOutputs> tr =
+          ChainThroughLocalJet<kTractionInputs, kTractionOutputs>(
+              in, [&](const auto& x) { return IntegrateTraction(k, race, x); });
+      traction = tr[0] * t_r + tr[1] * t_s + tr[2] * n;
+      const Vec3<T> moment_p0 = tr[3] * t_r + tr[4] * t_s + tr[5] * n;
+      traction_moment_ball = moment_p0 + (p0 - b).cross(traction);
+      traction_moment_race = -(moment_p0 + (p0 - rs.pose.position).cross(traction));
+      out.power_loss = tr[6];
+      out.load_slip = tr[7];
+      const T centre_slip = sqrt(slip_centre.squaredNorm() +
+                                 k.options.slip_regularization * k.options.slip_regularization);
       out.centre_traction_coefficient = TractionCoefficient(
           lub, k.dry_curve, centre_slip, T(contact.max_pressure), temperature, abs_ur, out.film);
     }
