@@ -259,8 +259,8 @@ std::array<S, kTractionOutputs> IntegrateTraction(const BallRaceConstants& k,
       const double t = quad.point_abscissa[m];
       Vec3<S> offset = centre;  // P − P0
       offset(0) = half_width * t;
-      const S d_load = load_scale * ((strip_shape * strip_shape) * quad.strip_weight[i] *
-                                     quad.point_weight[m]);
+      const S d_load =
+          load_scale * ((strip_shape * strip_shape) * quad.strip_weight[i] * quad.point_weight[m]);
       // Local Hertz pressure; the code-3 law may ask for the one-point mean 2 p_max/3.
       const S local_pressure = p_max * (strip_shape * std::sqrt(1.0 - t * t));
       const S pressure = lub.traction_model == TractionModel::kCode3Candidate
@@ -413,11 +413,17 @@ BallRaceContact<T> EvaluateBallRace(const BallRaceConstants& k, const RaceContac
 
     if (k.options.traction && with_traction) {
       // In the contact frame (t_r, t_s, n) at P0; Jacobians chain through a Jet of its inputs.
-      const std::array<T, kTractionInputs> in = {
-          slip_centre_raw.dot(t_r), slip_centre_raw.dot(t_s), slip_centre_raw.dot(n),
-          rel_omega.dot(t_r),       rel_omega.dot(t_s),       rel_omega.dot(n),
-          contact.semi_major_axis,  contact.semi_minor_axis,  contact.max_pressure,
-          abs_ur,                   out.film};
+      const std::array<T, kTractionInputs> in = {slip_centre_raw.dot(t_r),
+                                                 slip_centre_raw.dot(t_s),
+                                                 slip_centre_raw.dot(n),
+                                                 rel_omega.dot(t_r),
+                                                 rel_omega.dot(t_s),
+                                                 rel_omega.dot(n),
+                                                 contact.semi_major_axis,
+                                                 contact.semi_minor_axis,
+                                                 contact.max_pressure,
+                                                 abs_ur,
+                                                 out.film};
       const std::array<T, kTractionOutputs> tr =
           ChainThroughLocalJet<kTractionInputs, kTractionOutputs>(
               in, [&](const auto& x) { return IntegrateTraction(k, race, x); });
