@@ -239,6 +239,7 @@ std::array<S, kTractionOutputs> IntegrateTraction(const BallRaceConstants& k,
   const EllipseQuadrature& quad = k.quadrature;
   const double eps2 = k.options.slip_regularization * k.options.slip_regularization;
   const S load_scale = p_max * a * b;
+  const ContactTractionLaw<S> law(lub, k.dry_curve, temperature, abs_ur, film);
   std::array<S, kTractionOutputs> out;
   out.fill(S(0.0));
   for (size_t i = 0; i < quad.strip_abscissa.size(); ++i) {
@@ -269,8 +270,7 @@ std::array<S, kTractionOutputs> IntegrateTraction(const BallRaceConstants& k,
       const Vec3<S> raw = slip_p0 + rel_omega.cross(offset);
       const Vec3<S> slip = raw - normal * normal.dot(raw);
       const S slip_speed = sqrt(slip.squaredNorm() + eps2);
-      const S kappa =
-          TractionCoefficient(lub, k.dry_curve, slip_speed, pressure, temperature, abs_ur, film);
+      const S kappa = law(slip_speed, pressure);
       const Vec3<S> d_force = -(kappa * d_load / slip_speed) * slip;
       const Vec3<S> d_moment = offset.cross(d_force);
       for (int c = 0; c < 3; ++c) {

@@ -35,6 +35,7 @@
 #pragma once
 
 #include <cmath>
+#include <optional>
 
 #include "src/lubrication/lubricant.h"
 #include "src/lubrication/traction_curve.h"
@@ -47,14 +48,20 @@ namespace lubrication_internal {
 // asinh(x) for double and ceres::Jet (Ceres 2.1 has no Jet asinh). log1p keeps full relative
 // accuracy near 0: asinh x = log1p(x + x²/(1 + sqrt(1 + x²))); for x > 1e8,
 // asinh x = ln(2x) + 1/(4x²) to double precision (avoids x² overflow).
+// AsinhWithRoot(x, q) takes q = sqrt(1 + x²) when the caller needs it too; x ≥ 0.
 template <typename T>
-T Asinh(const T& x) {
+T AsinhWithRoot(const T& x, const T& q) {
   using std::log;
   using std::log1p;
+  if (x > 1e8) return log(2.0 * x) + 0.25 / (x * x);
+  return log1p(x + x * x / (1.0 + q));
+}
+
+template <typename T>
+T Asinh(const T& x) {
   using std::sqrt;
   if (x < 0.0) return -Asinh(T(-x));
-  if (x > 1e8) return log(2.0 * x) + 0.25 / (x * x);
-  return log1p(x + x * x / (1.0 + sqrt(1.0 + x * x)));
+  return AsinhWithRoot(x, T(sqrt(1.0 + x * x)));
 }
 
 // Smooth cap κ (1 + (κ/κ_max)^8)^{−1/8} for κ ≥ 0; κ_max ≤ 0 means no cap.
@@ -105,19 +112,48 @@ T Code3TractionViscosity(const Code3TractionParams& params, const T& pressure, c
          Code3RollingSpeedFactor(params, rolling_speed);
 }
 
-// κ of the code-3 candidate with the thermal Couette closure [-]; thermal_conductivity K_f
-// [W/(m K)] (seed 9.65788e-2).
+// The code-3 candidate at one contact: the factors that depend only on the contact-wide
+// arguments (T, u_r, h) computed once, so that each quadrature point costs one exp, one sqrt
+// and one log1p. With r = sqrt(η_t) = sqrt(η* exp(−β*(T − T0)) (u_r/V_R)^{V_N}) exp(α* p/2):
+//   X = u_s r sqrt(β*/(8 K_f)),  κ = (2√2/h) sqrt(K_f/β*) r asinh(X)/(sqrt(1 + X²) p).
+template <typename T>
+class Code3ContactLaw {
+ public:
+  // thermal_conductivity K_f [W/(m K)] (seed 9.65788e-2).
+  Code3ContactLaw(const Code3TractionParams& params, double thermal_conductivity,
+                  const T& temperature, const T& rolling_speed, const T& film)
+      : half_pressure_coefficient_(0.5 * params.pressure_coefficient) {
+    using std::sqrt;
+    const double beta = params.temperature_coefficient;
+    root_viscosity_ = sqrt(Code3TractionViscosity(params, T(0.0), temperature, rolling_speed));
+    slip_factor_ = std::sqrt(beta / (8.0 * thermal_conductivity));
+    stress_factor_ = (2.0 * std::sqrt(2.0) * std::sqrt(thermal_conductivity / beta)) / film;
+  }
+
+  // κ at slip speed u_s [m/s] ≥ 0 and pressure p [Pa] > 0 [-].
+  T operator()(const T& slip_speed, const T& pressure) const {
+    using std::exp;
+    using std::sqrt;
+    const T root_eta = root_viscosity_ * exp(half_pressure_coefficient_ * pressure);
+    const T x = slip_factor_ * slip_speed * root_eta;
+    const T q = sqrt(1.0 + x * x);
+    return stress_factor_ * root_eta * lubrication_internal::AsinhWithRoot(x, q) / (q * pressure);
+  }
+
+ private:
+  double half_pressure_coefficient_;  // α*/2 [m^2/N]
+  T root_viscosity_;                  // sqrt(η_t at p = 0) [sqrt(Pa s)]
+  double slip_factor_;                // sqrt(β*/(8 K_f)) [s/(m sqrt(Pa s))]
+  T stress_factor_;                   // (2√2/h) sqrt(K_f/β*) [sqrt(Pa/s)]
+};
+
+// κ of the code-3 candidate with the thermal Couette closure [-] at one point.
 template <typename T>
 T Code3TractionCoefficient(const Code3TractionParams& params, double thermal_conductivity,
                            const T& slip_speed, const T& pressure, const T& temperature,
                            const T& rolling_speed, const T& film) {
-  using std::sqrt;
-  const T eta_t = Code3TractionViscosity(params, pressure, temperature, rolling_speed);
-  const double beta = params.temperature_coefficient;
-  const T x = slip_speed * sqrt(beta * eta_t / (8.0 * thermal_conductivity));
-  const T shear_stress = (2.0 * std::sqrt(2.0) / film) * sqrt(thermal_conductivity * eta_t / beta) *
-                         lubrication_internal::Asinh(x) / sqrt(1.0 + x * x);
-  return shear_stress / pressure;
+  return Code3ContactLaw<T>(params, thermal_conductivity, temperature, rolling_speed, film)(
+      slip_speed, pressure);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -193,19 +229,59 @@ T BlendTractionCoefficients(const T& lubricated_coefficient, const T& dry_coeffi
   return w * lubricated_coefficient + (1.0 - w) * dry_coefficient;
 }
 
-// Full local law: the lubricant's EHL law blended with the dry curve `dry_curve` (the fitted
-// lubricant.fallback_dry_curve) by h against lubricant.critical_film_thickness [-].
-// Outside the band only one law is evaluated, so h → 0 gives the dry value, not 0·∞.
+// Full local law at one contact: the lubricant's EHL law blended with the dry curve
+// `dry_curve` (the fitted lubricant.fallback_dry_curve) by h against
+// lubricant.critical_film_thickness, with the contact-wide arguments (T, u_r, h) and what
+// depends only on them (regime weight, code-3 factors) fixed once; called per point with
+// (u_s, p). Outside the blend band only one law is evaluated, so h → 0 gives the dry value,
+// not 0·∞. The lubricant and curve must outlive the object.
+template <typename T>
+class ContactTractionLaw {
+ public:
+  ContactTractionLaw(const Lubricant& lubricant, const GuptaCurveCoefficients& dry_curve,
+                     const T& temperature, const T& rolling_speed, const T& film)
+      : lubricant_(lubricant),
+        dry_curve_(dry_curve),
+        temperature_(temperature),
+        rolling_speed_(rolling_speed),
+        film_(film),
+        weight_(RegimeWeight(film, lubricant.critical_film_thickness)) {
+    if (lubricant.traction_model == TractionModel::kCode3Candidate && weight_ > 0.0) {
+      code3_.emplace(lubricant.code3, lubricant.thermal_conductivity, temperature, rolling_speed,
+                     film);
+    }
+  }
+
+  // κ [-] at slip speed u_s [m/s] ≥ 0 and pressure p [Pa] > 0.
+  T operator()(const T& slip_speed, const T& pressure) const {
+    if (weight_ <= 0.0) return GuptaTractionCoefficient(dry_curve_, slip_speed);
+    const T lubricated = Lubricated(slip_speed, pressure);
+    if (weight_ >= 1.0) return lubricated;
+    return weight_ * lubricated +
+           (1.0 - weight_) * GuptaTractionCoefficient(dry_curve_, slip_speed);
+  }
+
+ private:
+  T Lubricated(const T& slip_speed, const T& pressure) const {
+    if (code3_) return (*code3_)(slip_speed, pressure);
+    return LubricatedTractionCoefficient(lubricant_, slip_speed, pressure, temperature_,
+                                         rolling_speed_, film_);
+  }
+
+  const Lubricant& lubricant_;
+  const GuptaCurveCoefficients& dry_curve_;
+  T temperature_, rolling_speed_, film_;
+  T weight_;
+  std::optional<Code3ContactLaw<T>> code3_;  // code-3 lubricants in the EHL regime
+};
+
+// The same law at a single point [-].
 template <typename T>
 T TractionCoefficient(const Lubricant& lubricant, const GuptaCurveCoefficients& dry_curve,
                       const T& slip_speed, const T& pressure, const T& temperature,
                       const T& rolling_speed, const T& film) {
-  const T w = RegimeWeight(film, lubricant.critical_film_thickness);
-  if (w <= 0.0) return GuptaTractionCoefficient(dry_curve, slip_speed);
-  const T lubricated = LubricatedTractionCoefficient(lubricant, slip_speed, pressure, temperature,
-                                                     rolling_speed, film);
-  if (w >= 1.0) return lubricated;
-  return w * lubricated + (1.0 - w) * GuptaTractionCoefficient(dry_curve, slip_speed);
+  return ContactTractionLaw<T>(lubricant, dry_curve, temperature, rolling_speed, film)(slip_speed,
+                                                                                       pressure);
 }
 
 }  // namespace rebdyn
