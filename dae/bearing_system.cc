@@ -2,6 +2,7 @@
 
 #include <ceres/jet.h>
 
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -16,17 +17,26 @@ using Jet = ceres::Jet<double, kJetSize>;
 }  // namespace
 
 BearingSystem::BearingSystem(const BearingModel& model, FormulationKind kind,
-                             const DynamicsOptions& options, double reference_orbit_speed)
+                             const DynamicsOptions& options, const QuasiStaticSolution& start)
     : model_(model),
-      layout_(kind, model.ball_count(), model.input().operating.moment_given),
+      layout_(kind, model.ball_count(),
+              model.input().operating.inner_ring_motion == RingMotion::kPrescribed ? 0
+              : model.input().operating.moment_given                               ? 5
+                                                                                   : 3),
       options_(options),
-      reference_speed_(reference_orbit_speed) {
+      reference_speed_(start.cage_speed) {
   const SolverSettings& s = model.input().solver;
   scales_.length = s.length_scale;
   scales_.force = s.load_scale;
   scales_.time = s.time_scale;
   scales_.velocity = s.length_scale / s.time_scale;
   for (int j = 0; j < model.ball_count(); ++j) azimuth_.push_back(model.BallAzimuth(j));
+  prescribed_ring_.position = start.ring_displacement.head<3>();
+  if (model.input().operating.moment_given) {
+    prescribed_ring_.tilt = start.ring_displacement.tail<2>();
+  } else {
+    prescribed_ring_.tilt << model.input().operating.misalignment, 0.0;
+  }
 }
 
 template <typename T>
@@ -66,6 +76,11 @@ CageState<T> BearingSystem::Cage(const T* y) const {
 template <typename T>
 RingState<T> BearingSystem::Ring(const T* y) const {
   RingState<T> r;
+  if (!layout_.free_ring()) {
+    const RingState<double>& p = prescribed_ring_;
+    return RingState<T>{p.position.cast<T>(), p.velocity.cast<T>(), p.tilt.cast<T>(),
+                        p.tilt_rate.cast<T>()};
+  }
   for (int k = 0; k < 3; ++k) {
     r.position(k) = y[k] * scales_.length;
     r.velocity(k) = y[3 + k] * scales_.velocity;
@@ -96,6 +111,7 @@ Eigen::VectorXd BearingSystem::InitialState(const QuasiStaticSolution& qs) const
   yc[6] = 1.0;  // identity orientation
   yc[10] = qs.cage_speed * scales_.time;
   double* yr = y.data() + l.Ring();
+  if (!l.free_ring()) return y;
   for (int k = 0; k < 3; ++k) yr[k] = qs.ring_displacement(k) / scales_.length;
   if (l.free_tilt()) {
     yr[6] = qs.ring_displacement(3);
@@ -267,11 +283,13 @@ void BearingSystem::Rhs(double tau, const double* y, double* ydot) const {
   if (l.kind() == FormulationKind::kConstrained) SolveBallPositions(tau, y);
   std::fill(ydot, ydot + l.size(), 0.0);
   const double* yc = y + l.Cage();
-  const double* yr = y + l.Ring();
+  const double* yr = y + l.Ring();         // not read when the ring is prescribed
+  std::array<double, 10> reaction_sink{};  // ring rates of a prescribed ring (discarded)
+  double* rate_ring = l.free_ring() ? ydot + l.Ring() : reaction_sink.data();
   for (int j = 0; j < l.balls(); ++j) {
-    BallTerm(j, tau, y + l.Ball(j), yc, yr, ydot + l.Ball(j), ydot + l.Cage(), ydot + l.Ring());
+    BallTerm(j, tau, y + l.Ball(j), yc, yr, ydot + l.Ball(j), ydot + l.Cage(), rate_ring);
   }
-  BodyTerms(yc, yr, ydot + l.Cage(), ydot + l.Ring());
+  BodyTerms(yc, yr, ydot + l.Cage(), rate_ring);
 }
 
 std::vector<Eigen::Triplet<double>> BearingSystem::JacobianPattern() const {
@@ -302,8 +320,9 @@ void BearingSystem::Jacobian(double tau, const double* y, Eigen::SparseMatrix<do
   entries.reserve(l.balls() * (nb * (nb + border) + border * nb) + border * border);
   // Local Jets: ball slots [0, nb), cage/ring slots [nb, nb + border) for ball terms;
   // cage/ring slots [0, border) for the body terms.
-  std::vector<Jet> border_jet(border);
-  std::vector<Jet> rate_border(border);
+  // Border slots beyond the cage: the ring's, or sinks for a prescribed ring's reactions.
+  std::vector<Jet> border_jet(StateLayout::kCageSize + 10);
+  std::vector<Jet> rate_border(StateLayout::kCageSize + 10);
   std::vector<Jet> ball_jet(nb), rate_ball(nb);
   Eigen::MatrixXd border_block = Eigen::MatrixXd::Zero(border, border);
   for (int j = 0; j < l.balls(); ++j) {

@@ -23,10 +23,12 @@ namespace rebdyn {
 
 class BearingSystem {
  public:
-  // reference_orbit_speed: ω_ref [rad/s] of the rotating reference (the quasi-static cage
-  // speed); free_tilt: 5-DOF inner ring (else its tilt is held at the misalignment).
+  // start: the quasi-static solution the run starts from. Its cage speed is ω_ref [rad/s] of the
+  // rotating reference; a prescribed inner ring (operating.inner_ring_motion) is held at its
+  // displacement. A free ring has 3 DOF, 5 when a moment is given (else its tilt is held at
+  // the misalignment).
   BearingSystem(const BearingModel& model, FormulationKind kind, const DynamicsOptions& options,
-                double reference_orbit_speed);
+                const QuasiStaticSolution& start);
 
   const BearingModel& model() const { return model_; }
   const StateLayout& layout() const { return layout_; }
@@ -83,7 +85,8 @@ class BearingSystem {
   DynamicsOptions options_;
   Scales scales_;
   double reference_speed_;
-  std::vector<double> azimuth_;  // ψ_j [rad]
+  std::vector<double> azimuth_;        // ψ_j [rad]
+  RingState<double> prescribed_ring_;  // the inner ring's state when it has no DOF
   // Constrained formulation: the balls' (x, r) [m] of the last solve (warm start).
   mutable std::vector<Eigen::Vector2d> positions_;
 };

@@ -64,6 +64,7 @@ Eigen::VectorXd TypicalStateMagnitudes(const StateLayout& l) {
   for (int k = 0; k < 3; ++k) c[k] = c[3 + k] = 1e-2;
   for (int k = 0; k < 4; ++k) c[6 + k] = 1.0;
   for (int k = 0; k < 3; ++k) c[10 + k] = 1e-1;
+  if (!l.free_ring()) return t;
   double* r = t.data() + l.Ring();
   for (int k = 0; k < 6; ++k) r[k] = 1e-3;
   if (l.free_tilt()) {

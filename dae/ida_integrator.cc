@@ -154,6 +154,19 @@ void IdaIntegrator::Reinit(double t, const Eigen::VectorXd& y, const Eigen::Vect
   CheckSundials(IDAReInit(d.mem, t, d.y.get(), d.yp.get()), "IDAReInit", IDAGetReturnFlagName);
 }
 
+Eigen::VectorXd IdaIntegrator::WeightedLocalErrors() const {
+  const Impl& d = *impl_;
+  const long n = N_VGetLength(d.y.get());
+  NVectorPtr error = MakeSerialVector(n, d.ctx.get());
+  NVectorPtr weight = MakeSerialVector(n, d.ctx.get());
+  CheckSundials(IDAGetEstLocalErrors(d.mem, error.get()), "IDAGetEstLocalErrors",
+                IDAGetReturnFlagName);
+  CheckSundials(IDAGetErrWeights(d.mem, weight.get()), "IDAGetErrWeights", IDAGetReturnFlagName);
+  return Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(error.get()), n)
+      .cwiseAbs()
+      .cwiseProduct(Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(weight.get()), n));
+}
+
 IntegratorStats IdaIntegrator::Stats() const {
   const Impl& d = *impl_;
   IntegratorStats s;
@@ -165,6 +178,7 @@ IntegratorStats IdaIntegrator::Stats() const {
   IDAGetNumErrTestFails(d.mem, &s.error_test_failures);
   IDAGetNumLinSolvSetups(d.mem, &s.linear_setups);
   IDAGetLastStep(d.mem, &s.last_step);
+  IDAGetLastOrder(d.mem, &s.last_order);
   s.jacobian_nonzeros = d.nnz;
   return s;
 }

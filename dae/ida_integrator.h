@@ -42,6 +42,9 @@ class IdaIntegrator {
   void CalcInitialConditions(double t_first_output, Eigen::VectorXd* y0, Eigen::VectorXd* yp0);
   void Advance(double t_out, double* t, Eigen::VectorXd* y, Eigen::VectorXd* yp = nullptr);
   IntegratorStats Stats() const;
+  // |estimated local error| × error weight per component for the last step (IDAGetEstLocalErrors
+  // × IDAGetErrWeights): entries near 1 are the ones that limit the step size.
+  Eigen::VectorXd WeightedLocalErrors() const;
   // Restarts at a consistent (t, y, y') (IDAReInit): segment boundaries, checkpoints.
   void Reinit(double t, const Eigen::VectorXd& y, const Eigen::VectorXd& yp);
   const char* name() const { return "IDA + KLU"; }

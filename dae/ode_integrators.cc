@@ -150,6 +150,7 @@ class ErkIntegrator : public OdeIntegrator, private SerialIntegratorState {
     ERKStepGetNumRhsEvals(mem_, &fe);
     ERKStepGetNumErrTestFails(mem_, &s.error_test_failures);
     ERKStepGetLastStep(mem_, &s.last_step);
+    s.last_order = 5;
     s.rhs_evaluations = fe;
     return s;
   }
@@ -213,6 +214,7 @@ class BdfIntegrator : public OdeIntegrator, private SerialIntegratorState {
     CVodeGetNumErrTestFails(mem_, &s.error_test_failures);
     CVodeGetNumLinSolvSetups(mem_, &s.linear_setups);
     CVodeGetLastStep(mem_, &s.last_step);
+    CVodeGetLastOrder(mem_, &s.last_order);
     s.jacobian_nonzeros = nnz_;
     return s;
   }

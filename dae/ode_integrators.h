@@ -52,6 +52,7 @@ struct IntegratorStats {
   long error_test_failures{0};
   long linear_setups{0};
   double last_step{0};
+  int last_order{0};          // BDF (CVODE, IDA): order of the last step; ERK: 5
   long jacobian_nonzeros{0};  // BDF: entries of the sparse pattern
 };
 
@@ -69,7 +70,7 @@ class OdeIntegrator {
   virtual void Reinit(double t, const Eigen::VectorXd& y) = 0;
 };
 
-// a + b, counter by counter (last_step and jacobian_nonzeros from b).
+// a + b, counter by counter (last_step, last_order and jacobian_nonzeros from b).
 IntegratorStats operator+(const IntegratorStats& a, const IntegratorStats& b);
 
 std::unique_ptr<OdeIntegrator> MakeErkIntegrator(const OdeSystem& system, double t0,

@@ -1,9 +1,14 @@
 #include "dae/state_layout.h"
 
+#include <stdexcept>
+
 namespace rebdyn {
 
-StateLayout::StateLayout(FormulationKind kind, int balls, bool free_tilt)
-    : kind_(kind), balls_(balls), free_tilt_(free_tilt) {
+StateLayout::StateLayout(FormulationKind kind, int balls, int ring_dofs)
+    : kind_(kind), balls_(balls), ring_dofs_(ring_dofs) {
+  if (ring_dofs != 0 && ring_dofs != 3 && ring_dofs != 5) {
+    throw std::invalid_argument("StateLayout: the inner ring has 0, 3 or 5 degrees of freedom");
+  }
   per_ball_ = kind == FormulationKind::kFull ? 9 : kind == FormulationKind::kDae ? 7 : 5;
 }
 

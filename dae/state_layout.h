@@ -12,7 +12,8 @@
 //   ball j, constrained: [θ, θ̇, ω_1, ω_2, ω_3]; (x, r) solved per evaluation  (5)
 //   ball j, dae:         [θ, θ̇, ω_1, ω_2, ω_3 | x, r] (last two algebraic)    (7)
 //   cage:                [p (3), v (3), q (4), ω_body (3)]                      (13)
-//   inner ring:          [p (3), v (3)] + [β (2), β̇ (2)] when the tilt is free (6 or 10)
+//   inner ring:          [p (3), v (3)] + [β (2), β̇ (2)] when the tilt is free (6 or 10);
+//                        none when its motion is prescribed (RingMotion::kPrescribed)
 // Balls come first and the cage and ring (the dense border of the Jacobian) last.
 #pragma once
 
@@ -32,7 +33,8 @@ struct Scales {
 
 class StateLayout {
  public:
-  StateLayout(FormulationKind kind, int balls, bool free_tilt);
+  // ring: the inner ring's degrees of freedom (0: prescribed, 3: translation, 5: and tilt).
+  StateLayout(FormulationKind kind, int balls, int ring_dofs);
 
   FormulationKind kind() const { return kind_; }
   int balls() const { return balls_; }
@@ -41,8 +43,9 @@ class StateLayout {
   int Cage() const { return balls_ * per_ball_; }
   static constexpr int kCageSize = 13;
   int Ring() const { return Cage() + kCageSize; }
-  int ring_size() const { return free_tilt_ ? 10 : 6; }
-  bool free_tilt() const { return free_tilt_; }
+  int ring_size() const { return 2 * ring_dofs_; }
+  bool free_ring() const { return ring_dofs_ > 0; }
+  bool free_tilt() const { return ring_dofs_ == 5; }
   int size() const { return Ring() + ring_size(); }
   // Within a ball slice: where the differential (θ, θ̇, ω) and the positional (x, r, ẋ, ṙ)
   // entries sit (−1 if the formulation has none).
@@ -60,7 +63,7 @@ class StateLayout {
  private:
   FormulationKind kind_;
   int balls_;
-  bool free_tilt_;
+  int ring_dofs_;
   int per_ball_;
 };
 

@@ -77,6 +77,9 @@ lubrication:
     density: 10.0                 # kg/m3 "EFF LUB DEN 1.00000E+01"
 
 operating:                        #      App.A APPLIED LOADS AND SPEEDS, 1. QUASI-STATIC SIMULATION
+  inner_ring_motion: prescribed   # -    App.A "2. DYNAMIC SIMULATION": race mass-centre and angular accelerations 0,
+                                  #      loads blank; the step-1 "APPLIED PARAMETERS" are the reactions (PHYSICS §10.4).
+                                  #      The ring keeps its quasi-static displacement. `free`: 3 DOF under the loads
   axial_load: 18000               # N    "AXIAL LOAD 1.80000E+04" (on the inner ring, +x)
   radial_load: 4500               # N    "RADIAL LOAD 4.50000E+03" (on the inner ring, +z)
   misalignment_deg: 0             # deg  "RELATIVE MISALIGNMENT (DEG) 0."

@@ -173,6 +173,10 @@ void ReadOperating(MapReader r, OperatingConditions* o) {
                                     "moment (tilt free), not both");
   }
   o->misalignment = r.Number("misalignment_deg", "deg", Range::Closed(-5.0, 5.0), 0.0, kDegToRad);
+  o->inner_ring_motion =
+      r.Choice("inner_ring_motion", {"free", "prescribed"}, "free") == "prescribed"
+          ? RingMotion::kPrescribed
+          : RingMotion::kFree;
   o->inner_speed = r.Number("inner_speed_rpm", "rpm", kSpeedRpm, {}, kRpmToRadPerS);
   o->outer_speed = r.Number("outer_speed_rpm", "rpm", kSpeedRpm, 0.0, kRpmToRadPerS);
   o->temperature = r.Number("temperature", "K", kTemperature);

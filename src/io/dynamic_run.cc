@@ -227,7 +227,7 @@ int RunDynamics(const BearingCase& c, const RunOptions& options) {
   const FormulationKind kind = dae           ? FormulationKind::kDae
                                : constrained ? FormulationKind::kConstrained
                                              : FormulationKind::kFull;
-  const BearingSystem system(model, kind, DynamicsOptions{}, qs.solution.cage_speed);
+  const BearingSystem system(model, kind, DynamicsOptions{}, qs.solution);
   if (constrained) system.SetBallPositions(qs.solution);
   const FullFormulation full(system);
   const ConstrainedFormulation constrained_system(system);

@@ -59,7 +59,15 @@ struct LubricationSettings {
   DragParameters drag;
 };
 
+// Motion of the inner ring in the dynamic formulations (PHYSICS.md §10.4).
+//   kFree: 3 translational DOF (5 with a free tilt) under the applied load;
+//   kPrescribed: held at its quasi-static displacement and tilt, spinning at inner_speed (the
+//     seed's dynamic mode: App. A "2. DYNAMIC SIMULATION", race mass-centre and angular
+//     accelerations 0, loads blank); the contact forces on it are then reactions.
+enum class RingMotion { kFree, kPrescribed };
+
 struct OperatingConditions {
+  RingMotion inner_ring_motion{RingMotion::kFree};
   double axial_load{};              // F_a on the inner ring, +x [N]
   double radial_load{};             // F_r on the inner ring, +z [N]
   double moment{};                  // tilting moment about y when the tilt is free [N m]

@@ -23,7 +23,7 @@ void BM_Dynamics(benchmark::State& state, Method method, double revolutions) {
   const FormulationKind kind = method == Method::kDaeIda           ? FormulationKind::kDae
                                : method == Method::kConstrainedErk ? FormulationKind::kConstrained
                                                                    : FormulationKind::kFull;
-  const BearingSystem system(model, kind, DynamicsOptions{}, qs.cage_speed);
+  const BearingSystem system(model, kind, DynamicsOptions{}, qs);
   const FullFormulation full(system);
   const ConstrainedFormulation constrained(system);
   IntegratorOptions io;

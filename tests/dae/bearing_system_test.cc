@@ -24,11 +24,13 @@ struct BearingSetup {
   QuasiStaticSolution qs;
 };
 
-// The engine bearing (optionally modified), its model and quasi-static solution.
+// The engine bearing (optionally modified), its model and quasi-static solution; the case's
+// inner ring is prescribed (the seed's dynamic mode).
 BearingSetup Make(double axial, double radial, double speed_rpm, ModelOptions mo,
-                  QuasiStaticOptions qo = {}) {
+                  QuasiStaticOptions qo = {}, RingMotion ring = RingMotion::kPrescribed) {
   BearingSetup s;
   s.c = ReadCaseFile(kCase);
+  s.c.operating.inner_ring_motion = ring;
   s.c.operating.axial_load = axial;
   s.c.operating.radial_load = radial;
   s.c.operating.inner_speed = speed_rpm * kRpm;
@@ -45,9 +47,12 @@ ModelOptions Coarse() {
   return mo;
 }
 
-TEST(BearingSystem, JacobianMatchesFiniteDifferences) {
-  const BearingSetup s = Make(18000, 4500, 20000, Coarse());
-  const BearingSystem sys(*s.model, FormulationKind::kFull, DynamicsOptions{}, s.qs.cage_speed);
+class BearingSystemRing : public ::testing::TestWithParam<RingMotion> {};
+
+TEST_P(BearingSystemRing, JacobianMatchesFiniteDifferences) {
+  const BearingSetup s = Make(18000, 4500, 20000, Coarse(), {}, GetParam());
+  const BearingSystem sys(*s.model, FormulationKind::kFull, DynamicsOptions{}, s.qs);
+  ASSERT_EQ(sys.layout().ring_size(), GetParam() == RingMotion::kFree ? 6 : 0);
   const Eigen::VectorXd y = sys.InitialState(s.qs);
   const int n = sys.layout().size();
   Eigen::SparseMatrix<double> jac;
@@ -110,18 +115,18 @@ double Energy(const BearingSystem& sys, double tau, const Eigen::VectorXd& y) {
   return e;
 }
 
-TEST(BearingSystem, EnergyIsConservedWithoutDissipation) {
+TEST_P(BearingSystemRing, EnergyIsConservedWithoutDissipation) {
   ModelOptions mo = Coarse();
   mo.ball_race.traction = false;
   mo.ball_race.contact_smoothing_length = 0.0;
   mo.freeze_hertz_constants = true;
   QuasiStaticOptions qo;
   qo.speed_hypothesis = SpeedHypothesis::kOuterRaceControl;
-  BearingSetup s = Make(18000, 4500, 20000, mo, qo);
+  BearingSetup s = Make(18000, 4500, 20000, mo, qo, GetParam());
   DynamicsOptions dop;
   dop.ball_drag = false;
   dop.cage_interactions = false;
-  const BearingSystem sys(*s.model, FormulationKind::kFull, dop, s.qs.cage_speed);
+  const BearingSystem sys(*s.model, FormulationKind::kFull, dop, s.qs);
   Eigen::VectorXd y = sys.InitialState(s.qs);
   // Kick the balls so that they vibrate against the races (contact periods ≈ 1e-4 s).
   for (int j = 0; j < sys.layout().balls(); ++j) y(sys.layout().Ball(j) + 3) = 1e-3;
@@ -145,6 +150,12 @@ TEST(BearingSystem, EnergyIsConservedWithoutDissipation) {
   EXPECT_LT(worst, 1e-5 * potential) << "E0 = " << e0 << " J, contact energy " << potential;
 }
 
+INSTANTIATE_TEST_SUITE_P(InnerRing, BearingSystemRing,
+                         ::testing::Values(RingMotion::kFree, RingMotion::kPrescribed),
+                         [](const auto& info) {
+                           return info.param == RingMotion::kFree ? "Free" : "Prescribed";
+                         });
+
 TEST(BearingSystem, StartsInSteadyStateFromTheQuasiStaticSolution) {
   // Pure axial load, damping on, no cage contact: the dynamic ball loads and contact angles
   // stay within 1 % and 0.1° of the quasi-static ones over a quarter shaft revolution.
@@ -156,7 +167,7 @@ TEST(BearingSystem, StartsInSteadyStateFromTheQuasiStaticSolution) {
   DynamicsOptions dop;
   dop.cage_interactions = false;
   dop.gravity = false;
-  const BearingSystem sys(damped, FormulationKind::kFull, dop, s.qs.cage_speed);
+  const BearingSystem sys(damped, FormulationKind::kFull, dop, s.qs);
   FullFormulation full(sys);
   IntegratorOptions io;
   io.rtol = 1e-7;
@@ -181,7 +192,7 @@ TEST(BearingSystem, ExplicitAndImplicitIntegratorsAgreeOverOneRevolution) {
   // the quasi-static start, ERK and BDF at rtol 1e-7: the cage speed agrees to 1e-4
   // relative and the cage centre to 1 µm (the cage starts to whirl in its land clearance).
   const BearingSetup s = Make(18000, 4500, 20000, Coarse());
-  const BearingSystem sys(*s.model, FormulationKind::kFull, DynamicsOptions{}, s.qs.cage_speed);
+  const BearingSystem sys(*s.model, FormulationKind::kFull, DynamicsOptions{}, s.qs);
   FullFormulation full(sys);
   IntegratorOptions io;
   io.rtol = 1e-7;
@@ -216,7 +227,7 @@ TEST(BearingSystem, PureRollingStartKeepsTheEpicyclicOrbitalSpeed) {
   dop.ball_drag = false;
   dop.gravity = false;
   dop.cage_interactions = false;
-  const BearingSystem sys(*s.model, FormulationKind::kFull, dop, s.qs.cage_speed);
+  const BearingSystem sys(*s.model, FormulationKind::kFull, dop, s.qs);
   FullFormulation full(sys);
   IntegratorOptions io;
   io.rtol = 1e-7;

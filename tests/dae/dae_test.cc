@@ -90,8 +90,8 @@ EngineDae MakeEngineDae() {
   e.c.solver.traction_points = 2;
   e.model = std::make_unique<BearingModel>(e.c, QuasiStaticModelOptions(e.c));
   e.qs = SolveQuasiStatic(*e.model);
-  e.system = std::make_unique<BearingSystem>(*e.model, FormulationKind::kDae, DynamicsOptions{},
-                                             e.qs.cage_speed);
+  e.system =
+      std::make_unique<BearingSystem>(*e.model, FormulationKind::kDae, DynamicsOptions{}, e.qs);
   return e;
 }
 
@@ -168,8 +168,7 @@ TEST(BearingDae, DaeAndFullDynamicsAgreeOnTheCageSpeed) {
       0.25 * 2 * std::numbers::pi / e.c.operating.inner_speed / e.system->scales().time;
   double t = 0.0;
   ida.Advance(quarter, &t, &y);
-  const BearingSystem full_system(*e.model, FormulationKind::kFull, DynamicsOptions{},
-                                  e.qs.cage_speed);
+  const BearingSystem full_system(*e.model, FormulationKind::kFull, DynamicsOptions{}, e.qs);
   const FullFormulation full(full_system);
   Eigen::VectorXd yf;
   o.atol = o.rtol * TypicalStateMagnitudes(full_system.layout());
@@ -217,8 +216,7 @@ TEST(BearingDae, DaeAndConstrainedFormulationsAgree) {
   double t = 0.0;
   ida.Advance(half, &t, &y);
 
-  const BearingSystem con(*e.model, FormulationKind::kConstrained, DynamicsOptions{},
-                          e.qs.cage_speed);
+  const BearingSystem con(*e.model, FormulationKind::kConstrained, DynamicsOptions{}, e.qs);
   con.SetBallPositions(e.qs);
   const ConstrainedFormulation constrained(con);
   o.atol = o.rtol * TypicalStateMagnitudes(con.layout());
@@ -252,7 +250,7 @@ TEST(BearingDae, IntegratesWhenBallsLeaveTheLoadZone) {
   c.solver.traction_points = 2;
   const BearingModel model(c, QuasiStaticModelOptions(c));
   const QuasiStaticSolution qs = SolveQuasiStatic(model);
-  const BearingSystem system(model, FormulationKind::kDae, DynamicsOptions{}, qs.cage_speed);
+  const BearingSystem system(model, FormulationKind::kDae, DynamicsOptions{}, qs);
   const DaeFormulation dae(system);
   IntegratorOptions o;
   o.rtol = 1e-5;

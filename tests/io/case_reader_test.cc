@@ -77,6 +77,18 @@ TEST(CaseReader, EngineBearingReadsWithSeedValuesInSi) {
   EXPECT_NEAR(c.solver.time_scale, 1.21843e-4, 1e-9);
 }
 
+TEST(CaseReader, InnerRingMotionIsPrescribedInTheSeedCaseAndChecked) {
+  EXPECT_EQ(ReadCaseFile(kCase).operating.inner_ring_motion, RingMotion::kPrescribed);
+  const BearingCase free = ReadCaseFile(
+      MutatedCase("free_ring", "inner_ring_motion: prescribed", "inner_ring_motion: free"));
+  EXPECT_EQ(free.operating.inner_ring_motion, RingMotion::kFree);
+  const auto p = Problems(
+      MutatedCase("bad_ring", "inner_ring_motion: prescribed", "inner_ring_motion: fixed"));
+  ASSERT_EQ(p.size(), 1u) << ::testing::PrintToString(p);
+  EXPECT_TRUE(Contains(p[0], "operating.inner_ring_motion")) << p[0];
+  EXPECT_TRUE(Contains(p[0], "prescribed")) << p[0];
+}
+
 TEST(CaseReader, MissingKeyIsNamedWithLineUnitAndRange) {
   const auto p = Problems(MutatedCase("missing", "  ball_diameter: 0.01905", "  # removed"));
   ASSERT_EQ(p.size(), 1u) << ::testing::PrintToString(p);
