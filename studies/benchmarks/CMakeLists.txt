@@ -16,3 +16,9 @@ add_executable(dynamics_benchmark dynamics_benchmark.cc)
 target_link_libraries(dynamics_benchmark PRIVATE benchmark::benchmark rebdyn_io rebdyn_dae)
 target_compile_definitions(dynamics_benchmark PRIVATE REBDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 rebdyn_warnings(dynamics_benchmark)
+
+# Which states limit the DAE step (IDA's weighted local error estimates) and its BDF orders.
+add_executable(step_limiters step_limiters.cc)
+target_link_libraries(step_limiters PRIVATE rebdyn_io rebdyn_dae)
+target_compile_definitions(step_limiters PRIVATE REBDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+rebdyn_warnings(step_limiters)
