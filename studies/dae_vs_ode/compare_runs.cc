@@ -72,9 +72,14 @@ int main(int argc, char** argv) {
                "err_land_rms,err_max\n";
   for (int i = 2; i < argc; ++i) {
     const std::string dir = argv[i];
-    const Metrics m = Compute(rebdyn::ReadTimeSeries(dir + "/timeseries.h5"));
     nlohmann::json s;
     std::ifstream(dir + "/summary.json") >> s;
+    if (s.value("exit_status", "") != "ok") {  // a failed run has no metrics over 7 revs
+      std::cerr << "skipped " << dir << ": " << s.value("message", std::string("no summary"))
+                << "\n";
+      continue;
+    }
+    const Metrics m = Compute(rebdyn::ReadTimeSeries(dir + "/timeseries.h5"));
     const double e[5] = {Rel(m.cage_speed, ref.cage_speed), Rel(m.whirl, ref.whirl),
                          Rel(m.orbit_radius, ref.orbit_radius), Rel(m.pocket_rms, ref.pocket_rms),
                          Rel(m.land_rms, ref.land_rms)};
