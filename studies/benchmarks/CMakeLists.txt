@@ -22,3 +22,9 @@ add_executable(step_limiters step_limiters.cc)
 target_link_libraries(step_limiters PRIVATE rebdyn_io rebdyn_dae)
 target_compile_definitions(step_limiters PRIVATE REBDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 rebdyn_warnings(step_limiters)
+
+# Stiffness of the constrained and full systems (eigenvalues of their Jacobians).
+add_executable(spectrum spectrum.cc)
+target_link_libraries(spectrum PRIVATE rebdyn_io rebdyn_dae)
+target_compile_definitions(spectrum PRIVATE REBDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+rebdyn_warnings(spectrum)
