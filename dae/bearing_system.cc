@@ -243,14 +243,14 @@ void BearingSystem::SolveBallPositions(double tau, const double* y) const {
   const RaceKinematicState<Jet2> outer = OuterRaceKinematics<Jet2>(model_);
   const double m = model_.ball_mass();
   const double tolerance = 1e-10 * scales_.force;
+  constexpr int kMaxIterations = 50;
   for (int j = 0; j < l.balls(); ++j) {
     const BallState<double> b = Ball(j, y + l.Ball(j), tau);
-    Eigen::Vector2d z = positions_[j];
-    bool converged = false;
-    for (int it = 0; it < 30 && !converged; ++it) {
+    const double c = std::cos(b.orbit_angle), s = std::sin(b.orbit_angle);
+    // g(z) and ∂g/∂z at z = (x, r).
+    auto equilibrium = [&](const Eigen::Vector2d& z, Eigen::Matrix2d* jac) {
       BallKinematicState<Jet2> k;
       const Jet2 x(z(0), 0), r(z(1), 1);
-      const double c = std::cos(b.orbit_angle), s = std::sin(b.orbit_angle);
       const Vec3<Jet2> e_r(Jet2(0), Jet2(c), Jet2(s));
       k.position = Vec3<Jet2>(x, r * c, r * s);
       k.orbital_rate = Jet2(b.orbit_rate);
@@ -260,19 +260,35 @@ void BearingSystem::SolveBallPositions(double tau, const double* y) const {
       const Vec3<Jet2> n = ci.normal_force + co.normal_force;
       const Jet2 g1 = n(0);
       const Jet2 g2 = n.dot(e_r) + m * r * b.orbit_rate * b.orbit_rate;
-      Eigen::Matrix2d jac;
-      jac << g1.v[0], g1.v[1], g2.v[0], g2.v[1];
-      const Eigen::Vector2d g(g1.a, g2.a);
+      *jac << g1.v[0], g1.v[1], g2.v[0], g2.v[1];
+      return Eigen::Vector2d(g1.a, g2.a);
+    };
+    // Newton with a step limit and backtracking on |g| (a full step that does not reduce |g|
+    // is halved, up to 10 times), warm-started from the last solution.
+    Eigen::Vector2d z = positions_[j];
+    Eigen::Matrix2d jac;
+    Eigen::Vector2d g = equilibrium(z, &jac);
+    bool converged = g.lpNorm<Eigen::Infinity>() < tolerance;
+    for (int it = 0; it < kMaxIterations && !converged && z.allFinite(); ++it) {
       Eigen::Vector2d step = -jac.partialPivLu().solve(g);
       const double limit = 2e-6;  // at most 2 µm per iteration (a tenth of the approach)
       if (step.norm() > limit) step *= limit / step.norm();
+      Eigen::Matrix2d jac_trial;
+      Eigen::Vector2d g_trial = equilibrium(z + step, &jac_trial);
+      for (int halving = 0; halving < 10 && !(g_trial.norm() < g.norm()); ++halving) {
+        step *= 0.5;
+        g_trial = equilibrium(z + step, &jac_trial);
+      }
       z += step;
+      g = g_trial;
+      jac = jac_trial;
       converged = g.lpNorm<Eigen::Infinity>() < tolerance || step.norm() < 1e-15;
     }
     if (!converged || !z.allFinite()) {
       throw SolverError("constrained formulation: equilibrium of ball " + std::to_string(j + 1) +
-                        " did not converge in 30 Newton iterations at t = " +
-                        std::to_string(tau * scales_.time) + " s");
+                        " did not converge in " + std::to_string(kMaxIterations) +
+                        " Newton iterations at t = " + std::to_string(tau * scales_.time) +
+                        " s (max |g| = " + std::to_string(g.lpNorm<Eigen::Infinity>()) + " N)");
     }
     positions_[j] = z;
   }

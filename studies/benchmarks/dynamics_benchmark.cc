@@ -1,6 +1,8 @@
-// Engine bearing, 7 shaft revolutions (the seed's Figs. 6–14 span), every formulation and
-// integrator in one run so that the ratios are comparable (issues 4 and 6): wall time, steps,
-// RHS/residual and Jacobian evaluations per shaft revolution. rtol = the case's (1e-4).
+// Engine bearing, 7 shaft revolutions at the seed's 20 000 rpm (the span of its Figs. 6–14),
+// and one revolution at 2 000 rpm (a rebdyn speed variant: same bearing and loads), every
+// formulation and integrator in one run so that the ratios are comparable (issues 4 and 6):
+// wall time, steps, RHS/residual and Jacobian evaluations per shaft revolution.
+// rtol = the case's (1e-4).
 #include <benchmark/benchmark.h>
 
 #include <numbers>
@@ -16,8 +18,10 @@ const std::string kCase = std::string(REBDYN_SOURCE_DIR) + "/data/cases/engine_1
 
 enum class Method { kFullErk, kFullBdf, kConstrainedErk, kDaeIda };
 
-void BM_Dynamics(benchmark::State& state, Method method, double revolutions) {
-  const BearingCase c = ReadCaseFile(kCase);
+// inner_rpm > 0 replaces the case's inner-ring speed.
+void BM_Dynamics(benchmark::State& state, Method method, double revolutions, double inner_rpm) {
+  BearingCase c = ReadCaseFile(kCase);
+  if (inner_rpm > 0.0) c.operating.inner_speed = inner_rpm * 2.0 * std::numbers::pi / 60.0;
   const BearingModel model(c, QuasiStaticModelOptions(c));
   const QuasiStaticSolution qs = SolveQuasiStatic(model);
   const FormulationKind kind = method == Method::kDaeIda           ? FormulationKind::kDae
@@ -59,16 +63,29 @@ void BM_Dynamics(benchmark::State& state, Method method, double revolutions) {
   state.counters["jacobian_nonzeros"] = static_cast<double>(stats.jacobian_nonzeros);
 }
 
-BENCHMARK_CAPTURE(BM_Dynamics, dae_ida_7_revs, Method::kDaeIda, 7.0)
+BENCHMARK_CAPTURE(BM_Dynamics, dae_ida_7_revs, Method::kDaeIda, 7.0, 0.0)
     ->Unit(benchmark::kSecond)
     ->Iterations(1);
-BENCHMARK_CAPTURE(BM_Dynamics, constrained_erk_7_revs, Method::kConstrainedErk, 7.0)
+BENCHMARK_CAPTURE(BM_Dynamics, constrained_erk_7_revs, Method::kConstrainedErk, 7.0, 0.0)
     ->Unit(benchmark::kSecond)
     ->Iterations(1);
-BENCHMARK_CAPTURE(BM_Dynamics, full_bdf_7_revs, Method::kFullBdf, 7.0)
+BENCHMARK_CAPTURE(BM_Dynamics, full_bdf_7_revs, Method::kFullBdf, 7.0, 0.0)
     ->Unit(benchmark::kSecond)
     ->Iterations(1);
-BENCHMARK_CAPTURE(BM_Dynamics, full_erk_7_revs, Method::kFullErk, 7.0)
+BENCHMARK_CAPTURE(BM_Dynamics, full_erk_7_revs, Method::kFullErk, 7.0, 0.0)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
+
+BENCHMARK_CAPTURE(BM_Dynamics, dae_ida_2000rpm_1_rev, Method::kDaeIda, 1.0, 2000.0)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(BM_Dynamics, constrained_erk_2000rpm_1_rev, Method::kConstrainedErk, 1.0, 2000.0)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(BM_Dynamics, full_bdf_2000rpm_1_rev, Method::kFullBdf, 1.0, 2000.0)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(BM_Dynamics, full_erk_2000rpm_1_rev, Method::kFullErk, 1.0, 2000.0)
     ->Unit(benchmark::kSecond)
     ->Iterations(1);
 

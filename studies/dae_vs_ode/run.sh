@@ -37,3 +37,27 @@ compare="$root/build/studies/dae_vs_ode/compare_runs"
 /usr/bin/python3 "$root/studies/dae_vs_ode/plot_error_vs_cost.py" "$out/results.csv" \
     "$out/results_same_model.csv" "$out/error_vs_cost.png"
 cat "$out/results.csv" "$out/results_same_model.csv"
+
+# Speed sweep: the same bearing and loads at lower shaft speeds (rebdyn variants of the seed
+# case, written to OUTDIR/cases), one shaft revolution each at the case's rtol; errors against
+# the constrained run at that speed (ERK at its stability limit is far below rtol there).
+mkdir -p "$out/cases" "$out/lubricants"
+cp "$root"/data/lubricants/*.yaml "$out/lubricants/"
+sweep="$out/speed_sweep.csv"
+: > "$sweep"
+for rpm in 2000 5000 10000 20000; do
+  variant="$out/cases/engine_100mm_${rpm}rpm.yaml"
+  sed -e "s/^\(  inner_speed_rpm:\) 20000 /\1 $rpm /" \
+      -e "s/^name: \(.*\)20KRPM/name: \1${rpm} RPM (rebdyn speed variant)/" "$case" > "$variant"
+  for f in "dae ida" "constrained erk" "full bdf" "full erk"; do
+    set -- $f
+    d="$out/speed_${rpm}/$1_$2"
+    [ -f "$d/summary.json" ] || "$bin" run "$variant" --formulation "$1" --integrator "$2" \
+        --revs 1 --out "$d" --no-progress > /dev/null || echo "run $d failed" >&2
+  done
+  "$compare" "$out/speed_${rpm}/constrained_erk" "$out"/speed_${rpm}/*/ |
+      awk -v rpm="$rpm" -F, 'NR == 1 { if (!header) print "speed_rpm," $0; next } { print rpm "," $0 }' \
+      header="$([ -s "$sweep" ] && echo 1)" >> "$sweep"
+done
+/usr/bin/python3 "$root/studies/dae_vs_ode/plot_speed_sweep.py" "$sweep" "$out/speed_sweep.png"
+cat "$sweep"
