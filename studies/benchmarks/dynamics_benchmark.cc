@@ -6,6 +6,9 @@
 #include <benchmark/benchmark.h>
 
 #include <numbers>
+#include <string>
+#include <tuple>
+#include <utility>
 
 #include "dae/formulations.h"
 #include "src/io/case_reader.h"
@@ -63,31 +66,24 @@ void BM_Dynamics(benchmark::State& state, Method method, double revolutions, dou
   state.counters["jacobian_nonzeros"] = static_cast<double>(stats.jacobian_nonzeros);
 }
 
-BENCHMARK_CAPTURE(BM_Dynamics, dae_ida_7_revs, Method::kDaeIda, 7.0, 0.0)
-    ->Unit(benchmark::kSecond)
-    ->Iterations(1);
-BENCHMARK_CAPTURE(BM_Dynamics, constrained_erk_7_revs, Method::kConstrainedErk, 7.0, 0.0)
-    ->Unit(benchmark::kSecond)
-    ->Iterations(1);
-BENCHMARK_CAPTURE(BM_Dynamics, full_bdf_7_revs, Method::kFullBdf, 7.0, 0.0)
-    ->Unit(benchmark::kSecond)
-    ->Iterations(1);
-BENCHMARK_CAPTURE(BM_Dynamics, full_erk_7_revs, Method::kFullErk, 7.0, 0.0)
-    ->Unit(benchmark::kSecond)
-    ->Iterations(1);
-
-BENCHMARK_CAPTURE(BM_Dynamics, dae_ida_2000rpm_1_rev, Method::kDaeIda, 1.0, 2000.0)
-    ->Unit(benchmark::kSecond)
-    ->Iterations(1);
-BENCHMARK_CAPTURE(BM_Dynamics, constrained_erk_2000rpm_1_rev, Method::kConstrainedErk, 1.0, 2000.0)
-    ->Unit(benchmark::kSecond)
-    ->Iterations(1);
-BENCHMARK_CAPTURE(BM_Dynamics, full_bdf_2000rpm_1_rev, Method::kFullBdf, 1.0, 2000.0)
-    ->Unit(benchmark::kSecond)
-    ->Iterations(1);
-BENCHMARK_CAPTURE(BM_Dynamics, full_erk_2000rpm_1_rev, Method::kFullErk, 1.0, 2000.0)
-    ->Unit(benchmark::kSecond)
-    ->Iterations(1);
+// Every method on both scenarios: 7 revolutions at the case's speed, 1 at 2000 rpm.
+const bool kRegistered = [] {
+  const std::pair<const char*, Method> methods[] = {{"dae_ida", Method::kDaeIda},
+                                                    {"constrained_erk", Method::kConstrainedErk},
+                                                    {"full_bdf", Method::kFullBdf},
+                                                    {"full_erk", Method::kFullErk}};
+  const std::tuple<const char*, double, double> scenarios[] = {{"7_revs", 7.0, 0.0},
+                                                               {"2000rpm_1_rev", 1.0, 2000.0}};
+  for (const auto& [suffix, revolutions, rpm] : scenarios) {
+    for (const auto& [name, method] : methods) {
+      benchmark::RegisterBenchmark((std::string("BM_Dynamics/") + name + "_" + suffix).c_str(),
+                                   BM_Dynamics, method, revolutions, rpm)
+          ->Unit(benchmark::kSecond)
+          ->Iterations(1);
+    }
+  }
+  return true;
+}();
 
 }  // namespace
 }  // namespace rebdyn
