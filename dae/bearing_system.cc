@@ -243,7 +243,7 @@ void BearingSystem::SolveBallPositions(double tau, const double* y) const {
   const RaceKinematicState<Jet2> outer = OuterRaceKinematics<Jet2>(model_);
   const double m = model_.ball_mass();
   const double tolerance = 1e-10 * scales_.force;
-  constexpr int kMaxIterations = 50;
+  constexpr int kMaxIterations = 100;
   for (int j = 0; j < l.balls(); ++j) {
     const BallState<double> b = Ball(j, y + l.Ball(j), tau);
     const double c = std::cos(b.orbit_angle), s = std::sin(b.orbit_angle);
@@ -271,7 +271,10 @@ void BearingSystem::SolveBallPositions(double tau, const double* y) const {
     bool converged = g.lpNorm<Eigen::Infinity>() < tolerance;
     for (int it = 0; it < kMaxIterations && !converged && z.allFinite(); ++it) {
       Eigen::Vector2d step = -jac.partialPivLu().solve(g);
-      const double limit = 2e-6;  // at most 2 µm per iteration (a tenth of the approach)
+      // At most 10 µm per iteration (half the seed's approach): Newton from a poor guess must
+      // not jump through the contact; backtracking keeps it descending. A wild trial stage of
+      // an explicit step may need hundreds of µm (e.g. 140 kN of centrifugal force).
+      const double limit = 1e-5;
       if (step.norm() > limit) step *= limit / step.norm();
       Eigen::Matrix2d jac_trial;
       Eigen::Vector2d g_trial = equilibrium(z + step, &jac_trial);
