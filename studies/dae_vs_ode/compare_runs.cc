@@ -72,8 +72,13 @@ int main(int argc, char** argv) {
                "err_land_rms,err_max\n";
   for (int i = 2; i < argc; ++i) {
     const std::string dir = argv[i];
+    std::ifstream summary(dir + "/summary.json");
+    if (!summary) {
+      std::cerr << "skipped " << dir << ": no summary.json\n";
+      continue;
+    }
     nlohmann::json s;
-    std::ifstream(dir + "/summary.json") >> s;
+    summary >> s;
     if (s.value("exit_status", "") != "ok") {  // a failed run has no metrics over 7 revs
       std::cerr << "skipped " << dir << ": " << s.value("message", std::string("no summary"))
                 << "\n";

@@ -24,12 +24,10 @@ for rtol in 1e-3 1e-4 1e-5 1e-6; do
   run "full_erk_$rtol" full erk "$rtol"
 done
 dirs=()
-for d in "$out"/*/; do
-  case "$(basename "$d")" in reference*) ;; *) dirs+=("${d%/}") ;; esac
-done
 same=()
-for d in "${dirs[@]}"; do
-  case "$(basename "$d")" in dae_* | constrained_*) same+=("$d") ;; esac
+for rtol in 1e-3 1e-4 1e-5 1e-6; do
+  dirs+=("$out/dae_$rtol" "$out/constrained_$rtol" "$out/full_bdf_$rtol" "$out/full_erk_$rtol")
+  same+=("$out/dae_$rtol" "$out/constrained_$rtol")
 done
 compare="$root/build/studies/dae_vs_ode/compare_runs"
 "$compare" "$out/reference" "${dirs[@]}" > "$out/results.csv"
