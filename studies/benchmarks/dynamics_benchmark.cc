@@ -66,6 +66,31 @@ void BM_Dynamics(benchmark::State& state, Method method, double revolutions, dou
   state.counters["jacobian_nonzeros"] = static_cast<double>(stats.jacobian_nonzeros);
 }
 
+// Cost of one DAE residual and one exact Jacobian (the Jacobian's cost in residuals is the
+// ratio), at the quasi-static start of the engine bearing.
+void BM_DaeEvaluation(benchmark::State& state, bool jacobian) {
+  const BearingCase c = ReadCaseFile(kCase);
+  const BearingModel model(c, QuasiStaticModelOptions(c));
+  const QuasiStaticSolution qs = SolveQuasiStatic(model);
+  const BearingSystem system(model, FormulationKind::kDae, DynamicsOptions{}, qs);
+  const DaeFormulation dae(system);
+  const Eigen::VectorXd y = system.InitialState(qs);
+  const Eigen::VectorXd yp = dae.DerivativeGuess(0.0, y);
+  Eigen::VectorXd f(y.size());
+  Eigen::SparseMatrix<double> jac;
+  for (auto _ : state) {
+    if (jacobian) {
+      dae.Jacobian(0.0, 1.0, y.data(), yp.data(), &jac);
+      benchmark::DoNotOptimize(jac.valuePtr());
+    } else {
+      dae.Residual(0.0, y.data(), yp.data(), f.data());
+      benchmark::DoNotOptimize(f.data());
+    }
+  }
+}
+BENCHMARK_CAPTURE(BM_DaeEvaluation, residual, false)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_DaeEvaluation, jacobian, true)->Unit(benchmark::kMicrosecond);
+
 // Every method on both scenarios: 7 revolutions at the case's speed, 1 at 2000 rpm.
 const bool kRegistered = [] {
   const std::pair<const char*, Method> methods[] = {{"dae_ida", Method::kDaeIda},
