@@ -43,6 +43,7 @@ class RowFiller {
     const int z = l.balls();
     if (l.kind() == FormulationKind::kConstrained) system_.SolveBallPositions(tau, y.data());
     double power = 0.0, load_slip = 0.0, inner_torque = 0.0, outer_torque = 0.0;
+    Vec3<double> inner_force = Vec3<double>::Zero();
     auto slot = [row](ChannelId id) { return row->Slot(id); };
     for (int j = 0; j < z; ++j) {
       const BallDynamics<double> d = system_.BallDiagnostics(j, tau, y.data());
@@ -65,6 +66,7 @@ class RowFiller {
                d.drag * std::fabs(b.radial * b.orbit_rate);
       load_slip += d.inner.load_slip + d.outer.load_slip;
       inner_torque += d.moment_on_inner(0);
+      inner_force += d.force_on_inner;
       outer_torque += d.outer.moment_on_race(0);
     }
     const auto lands = system_.LandDiagnostics(y.data());
@@ -73,7 +75,12 @@ class RowFiller {
       normal[k] = lands[k].normal_force;
       traction[k] = lands[k].traction_force;
       power += lands[k].power_loss;
-      inner_torque += lands[k].moment_on_race(0);
+      if (m.input().cage.guidance == CageGuidance::kInnerRace) {
+        inner_torque += lands[k].moment_on_race(0);
+        inner_force += lands[k].force_on_race;
+      } else {
+        outer_torque += lands[k].moment_on_race(0);
+      }
       max_land_ = std::max(max_land_, lands[k].normal_force);
     }
     row->Set(ids_.cage_land_normal_force, normal);
@@ -97,6 +104,8 @@ class RowFiller {
     const double shaft = m.input().operating.inner_speed - m.input().operating.outer_speed;
     row->Set(ids_.cage_skid_ratio, shaft != 0.0 ? w(0) / shaft : 0.0);
     row->Set(ids_.ring_torque, std::vector<double>{inner_torque, outer_torque});
+    row->Set(ids_.inner_ring_force,
+             std::vector<double>{inner_force(0), inner_force(1), inner_force(2)});
     row->Set(ids_.power_loss, power);
     if (has_previous_) load_slip_integral_ += 0.5 * (load_slip + previous_load_slip_) * dt;
     previous_load_slip_ = load_slip;

@@ -73,6 +73,10 @@ FIGURES = [
         ("Power loss", [("bearing/power_loss", None, None)]),
         ("Load-slip integral", [("bearing/load_slip_integral", None, None)]),
     ]),
+    ("fig15_inner_ring_force", "Contact forces on the inner ring "
+     "(a prescribed ring: minus the force that holds it)", [
+        ("Force", [("bearing/inner_ring_force", ALL, None)]),
+    ]),
 ]
 # Fig. 10 is an orbit, not a time history: cage/position_z against cage/position_y.
 ORBIT = ("fig10_cage_orbit", "Fig. 10 - Orbit of the cage mass centre",

@@ -751,6 +751,10 @@ TimeSeriesSchema RunOutputSchema(int ball_count, RunChannels* ids) {
       s.Add(C::Scalar("cage/skid_ratio", "-", "cage skid ratio: cage angular speed / shaft speed"));
   r.ring_torque = s.Add(
       C{"bearing/torque", "N*m", "bearing torque on each ring about the axis", {"inner", "outer"}});
+  r.inner_ring_force = s.Add(C{"bearing/inner_ring_force",
+                               "N",
+                               "sum of the ball and cage/land forces on the inner ring",
+                               {"x", "y", "z"}});
   r.power_loss = s.Add(C::Scalar("bearing/power_loss", "W", "bearing power loss"));
   r.load_slip_integral = s.Add(C::Scalar("bearing/load_slip_integral", "N*m",
                                          "cumulative load-slip integral over all contacts"));

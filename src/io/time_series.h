@@ -221,6 +221,9 @@ struct RunChannels {
   ChannelId cage_skid_ratio;   // cage/skid_ratio [-], cage angular speed (x) / shaft speed
   // Fig. 14.
   ChannelId ring_torque;         // bearing/torque [N*m], columns "inner", "outer" (ring)
+  ChannelId inner_ring_force;    // bearing/inner_ring_force [N], columns x, y, z: contact
+                                 // forces on the inner ring (for a prescribed ring, minus the
+                                 // force that holds it: the seed's "APPLIED PARAMETERS")
   ChannelId power_loss;          // bearing/power_loss [W]
   ChannelId load_slip_integral;  // bearing/load_slip_integral [N*m], ∫ Σ Q·|slip| dt
 };

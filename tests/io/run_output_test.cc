@@ -351,8 +351,9 @@ TEST(TimeSeries, RunOutputSchemaHasEveryFigureChannel) {
   EXPECT_EQ(s.channel(ids.cage_position_z).width(), 1);
   EXPECT_EQ(s.channel(ids.ring_torque).columns, (std::vector<std::string>{"inner", "outer"}));
   EXPECT_EQ(s.channel(ids.power_loss).unit, "W");
-  EXPECT_EQ(s.channels().size(), 29u);
-  EXPECT_EQ(s.total_width(), 12 * 18 + 2 * 2 + 14 + 2);
+  EXPECT_EQ(s.channel(ids.inner_ring_force).columns, (std::vector<std::string>{"x", "y", "z"}));
+  EXPECT_EQ(s.channels().size(), 30u);
+  EXPECT_EQ(s.total_width(), 12 * 18 + 2 * 2 + 14 + 2 + 3);
 }
 
 // --- summary.json and run.log
@@ -561,7 +562,7 @@ TEST(PlotCommand, DrawsOneFigurePerSeedFigure) {
   for (const char* stem :
        {"fig06_ball_race", "fig07_ball_angular_velocity", "fig08_ball_cage", "fig09_cage_land",
         "fig10_cage_orbit", "fig11_cage_velocity", "fig12_cage_angular_velocity",
-        "fig13_cage_whirl_skid", "fig14_torque_power"}) {
+        "fig13_cage_whirl_skid", "fig14_torque_power", "fig15_inner_ring_force"}) {
     const fs::path png = dir / "plots" / (std::string(stem) + ".png");
     ASSERT_TRUE(fs::is_regular_file(png)) << png;
     EXPECT_EQ(ReadText(png).substr(1, 3), "PNG");
