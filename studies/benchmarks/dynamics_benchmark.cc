@@ -21,10 +21,23 @@ const std::string kCase = std::string(REBDYN_SOURCE_DIR) + "/data/cases/engine_1
 
 enum class Method { kFullErk, kFullBdf, kConstrainedErk, kDaeIda };
 
-// inner_rpm > 0 replaces the case's inner-ring speed.
-void BM_Dynamics(benchmark::State& state, Method method, double revolutions, double inner_rpm) {
+// A variant of the engine bearing: 0 keeps the case's value.
+struct Scenario {
+  const char* name;
+  double revolutions;
+  double inner_rpm;         // inner-ring speed [rpm]
+  double radial_load;       // [N]
+  bool pure_radial{false};  // axial load 0 (balls leave the load zone)
+};
+
+void BM_Dynamics(benchmark::State& state, Method method, Scenario scenario) {
   BearingCase c = ReadCaseFile(kCase);
-  if (inner_rpm > 0.0) c.operating.inner_speed = inner_rpm * 2.0 * std::numbers::pi / 60.0;
+  const double revolutions = scenario.revolutions;
+  if (scenario.inner_rpm > 0.0) {
+    c.operating.inner_speed = scenario.inner_rpm * 2.0 * std::numbers::pi / 60.0;
+  }
+  if (scenario.radial_load > 0.0) c.operating.radial_load = scenario.radial_load;
+  if (scenario.pure_radial) c.operating.axial_load = 0.0;
   const BearingModel model(c, QuasiStaticModelOptions(c));
   const QuasiStaticSolution qs = SolveQuasiStatic(model);
   const FormulationKind kind = method == Method::kDaeIda           ? FormulationKind::kDae
@@ -91,18 +104,22 @@ void BM_DaeEvaluation(benchmark::State& state, bool jacobian) {
 BENCHMARK_CAPTURE(BM_DaeEvaluation, residual, false)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_DaeEvaluation, jacobian, true)->Unit(benchmark::kMicrosecond);
 
-// Every method on both scenarios: 7 revolutions at the case's speed, 1 at 2000 rpm.
+// Every method on every scenario: 7 revolutions of the case; 1 revolution at 2000 rpm; and the
+// unloading case of issue 6 (30 kN pure radial: balls leave the load zone every revolution),
+// 1 revolution at the case's speed.
 const bool kRegistered = [] {
   const std::pair<const char*, Method> methods[] = {{"dae_ida", Method::kDaeIda},
                                                     {"constrained_erk", Method::kConstrainedErk},
                                                     {"full_bdf", Method::kFullBdf},
                                                     {"full_erk", Method::kFullErk}};
-  const std::tuple<const char*, double, double> scenarios[] = {{"7_revs", 7.0, 0.0},
-                                                               {"2000rpm_1_rev", 1.0, 2000.0}};
-  for (const auto& [suffix, revolutions, rpm] : scenarios) {
+  const Scenario scenarios[] = {{"7_revs", 7.0, 0.0, 0.0},
+                                {"2000rpm_1_rev", 1.0, 2000.0, 0.0},
+                                {"radial_30kN_1_rev", 1.0, 0.0, 30000.0, true}};
+  for (const Scenario& scenario : scenarios) {
     for (const auto& [name, method] : methods) {
-      benchmark::RegisterBenchmark((std::string("BM_Dynamics/") + name + "_" + suffix).c_str(),
-                                   BM_Dynamics, method, revolutions, rpm)
+      benchmark::RegisterBenchmark(
+          (std::string("BM_Dynamics/") + name + "_" + scenario.name).c_str(), BM_Dynamics, method,
+          scenario)
           ->Unit(benchmark::kSecond)
           ->Iterations(1);
     }
