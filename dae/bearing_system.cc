@@ -37,6 +37,65 @@ BearingSystem::BearingSystem(const BearingModel& model, FormulationKind kind,
   } else {
     prescribed_ring_.tilt << model.input().operating.misalignment, 0.0;
   }
+  if (!layout_.free_ring() && kind != FormulationKind::kFull) BalancePrescribedRing(start);
+}
+
+Vec3<double> BearingSystem::ForceOnInnerRing(double tau, const double* y) const {
+  const StateLayout& l = layout_;
+  if (l.kind() == FormulationKind::kConstrained) SolveBallPositions(tau, y);
+  Vec3<double> f = Vec3<double>::Zero();
+  for (int j = 0; j < l.balls(); ++j) f += BallDiagnostics(j, tau, y).force_on_inner;
+  if (model_.input().cage.guidance == CageGuidance::kInnerRace) {
+    for (const auto& land : LandDiagnostics(y)) f += land.force_on_race;
+  }
+  return f;
+}
+
+void BearingSystem::BalancePrescribedRing(const QuasiStaticSolution& start) {
+  const OperatingConditions& op = model_.input().operating;
+  const Vec3<double> applied(op.axial_load, 0.0, op.radial_load);
+  // The constrained layout evaluates every ball at its solved (x, r); the dae layout reads them
+  // from its algebraic slots, which are filled from the same solve.
+  Eigen::VectorXd y = InitialState(start);
+  SetBallPositions(start);
+  auto residual = [&](const Vec3<double>& position) {
+    prescribed_ring_.position = position;
+    SolveBallPositions(0.0, y.data());
+    if (layout_.kind() == FormulationKind::kDae) {
+      for (int j = 0; j < layout_.balls(); ++j) {
+        y(layout_.Ball(j) + layout_.Axial()) = positions_[j](0) / scales_.length;
+        y(layout_.Ball(j) + layout_.Radial()) =
+            (positions_[j](1) - model_.pitch_radius()) / scales_.length;
+      }
+    }
+    Vec3<double> f = applied;
+    for (int j = 0; j < layout_.balls(); ++j) f += BallDiagnostics(j, 0.0, y.data()).force_on_inner;
+    if (model_.input().cage.guidance == CageGuidance::kInnerRace) {
+      for (const auto& land : LandDiagnostics(y.data())) f += land.force_on_race;
+    }
+    return f;
+  };
+  Vec3<double> p = prescribed_ring_.position;
+  const double tolerance = 1e-8 * std::max(applied.norm(), scales_.force);
+  Vec3<double> r = residual(p);
+  for (int it = 0; it < 20 && r.norm() > tolerance; ++it) {
+    Eigen::Matrix3d jac;
+    const double h = 1e-9;  // [m], ≈ 5e-5 of the contact approach
+    for (int k = 0; k < 3; ++k) {
+      Vec3<double> q = p;
+      q(k) += h;
+      jac.col(k) = (residual(q) - r) / h;
+    }
+    p -= jac.partialPivLu().solve(r);
+    r = residual(p);
+  }
+  if (!(r.norm() <= tolerance) || !p.allFinite()) {
+    throw SolverError(
+        "prescribed inner ring: no position found where the constrained balls carry "
+        "the applied load (|residual| = " +
+        std::to_string(r.norm()) + " N)");
+  }
+  prescribed_ring_.position = p;
 }
 
 template <typename T>

@@ -24,9 +24,11 @@ namespace rebdyn {
 class BearingSystem {
  public:
   // start: the quasi-static solution the run starts from. Its cage speed is ω_ref [rad/s] of the
-  // rotating reference; a prescribed inner ring (operating.inner_ring_motion) is held at its
-  // displacement. A free ring has 3 DOF, 5 when a moment is given (else its tilt is held at
-  // the misalignment).
+  // rotating reference. A prescribed inner ring (operating.inner_ring_motion) is held where it
+  // carries the applied load at the start: the quasi-static displacement for full dynamics; for
+  // the constrained and dae formulations the displacement at which the balls' traction-free
+  // equilibrium carries it (BalancePrescribedRing). A free ring has 3 DOF, 5 when a moment is
+  // given (else its tilt is held at the misalignment).
   BearingSystem(const BearingModel& model, FormulationKind kind, const DynamicsOptions& options,
                 const QuasiStaticSolution& start);
 
@@ -68,6 +70,12 @@ class BearingSystem {
   // dF/dy at (τ, y), exact (AD blocks), as a column-major sparse matrix with the pattern above.
   void Jacobian(double tau, const double* y, Eigen::SparseMatrix<double>* jac) const;
 
+  // The prescribed inner ring's position [m] (its displacement from the concentric position).
+  const Vec3<double>& prescribed_ring_position() const { return prescribed_ring_.position; }
+  // Sum of the ball and land contact forces on the inner ring [N] at a state of this layout (the
+  // constrained formulation first solves the ball positions).
+  Vec3<double> ForceOnInnerRing(double tau, const double* y) const;
+
   // Per-ball diagnostics at a state (contacts, forces) for outputs.
   BallDynamics<double> BallDiagnostics(int j, double tau, const double* y) const;
   // Cage/land interactions at a state (empty without lands or cage interactions).
@@ -77,6 +85,9 @@ class BearingSystem {
   template <typename T>
   void BallTerm(int j, double tau, const T* y_ball, const T* y_cage, const T* y_ring, T* rate_ball,
                 T* rate_cage, T* rate_ring) const;
+  // Moves the prescribed ring until the contact forces balance the applied load with the balls
+  // in their constrained equilibrium (3×3 Newton, finite-difference Jacobian).
+  void BalancePrescribedRing(const QuasiStaticSolution& start);
   template <typename T>
   void BodyTerms(const T* y_cage, const T* y_ring, T* rate_cage, T* rate_ring) const;
 

@@ -237,6 +237,15 @@ int RunDynamics(const BearingCase& c, const RunOptions& options) {
                                : constrained ? FormulationKind::kConstrained
                                              : FormulationKind::kFull;
   const BearingSystem system(model, kind, DynamicsOptions{}, qs.solution);
+  if (!system.layout().free_ring()) {
+    const Vec3<double> p = system.prescribed_ring_position() * 1e6;
+    const Vec3<double> q = qs.solution.ring_displacement.head<3>() * 1e6;
+    std::ostringstream ring;
+    ring << "inner ring prescribed at (" << p(0) << ", " << p(1) << ", " << p(2)
+         << ") µm, where it carries the applied load (quasi-static: (" << q(0) << ", " << q(1)
+         << ", " << q(2) << ") µm)";
+    log.Append(ring.str());
+  }
   if (constrained) system.SetBallPositions(qs.solution);
   const FullFormulation full(system);
   const ConstrainedFormulation constrained_system(system);

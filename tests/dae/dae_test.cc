@@ -127,33 +127,24 @@ TEST(BearingDae, ConsistentInitialValuesSatisfyTheBallEquilibrium) {
   EXPECT_LT(after, 1e-7);
 }
 
-// Contact forces on the inner ring (balls and lands) at a state.
-Vec3<double> ForceOnInnerRing(const BearingSystem& system, const double* y) {
-  Vec3<double> f = Vec3<double>::Zero();
-  for (int j = 0; j < system.layout().balls(); ++j) {
-    f += system.BallDiagnostics(j, 0.0, y).force_on_inner;
-  }
-  for (const auto& land : system.LandDiagnostics(y)) f += land.force_on_race;
-  return f;
-}
-
-// The engine case holds the inner ring at its quasi-static displacement (the seed's dynamic
-// mode), so its contact forces are the reaction to the applied load:
-// - full dynamics starts in the quasi-static state: they balance the load to the QS tolerance;
-// - the RAPIDREB constraint drops traction from each ball's axial/radial balance, so after
-//   IDACalcIC the balls carry less: measured 16 803 N axial and 4 287 N radial (−6.6 % and
-//   −4.7 %), the resultant of the traction the constraint neglects (≈ 66 N per ball). A free
-//   ring would move until it balances; the seed's prescribed ring does not.
-TEST(BearingDae, PrescribedRingReactionWithAndWithoutTheConstraint) {
+// The engine case prescribes the inner ring (the seed's dynamic mode); it is held where it
+// carries the applied load at the start:
+// - full dynamics starts in the quasi-static state, so at the quasi-static displacement;
+// - the RAPIDREB constraint drops traction from each ball's axial/radial balance: at the
+//   quasi-static displacement its balls would carry 16 803 N of the 18 000 N axial load (8×2
+//   quadrature; the traction it neglects, ≈ 66 N per ball), so the ring is moved until they
+//   carry all of it (BalancePrescribedRing), and after IDACalcIC the reaction is the load.
+TEST(BearingDae, PrescribedRingCarriesTheAppliedLoadWithAndWithoutTheConstraint) {
   const EngineDae e = MakeEngineDae();
   const OperatingConditions& op = e.c.operating;
   const BearingSystem full(*e.model, FormulationKind::kFull, DynamicsOptions{}, e.qs);
   ASSERT_EQ(full.layout().ring_size(), 0);
+  EXPECT_EQ(full.prescribed_ring_position(), e.qs.ring_displacement.head<3>());
   const Eigen::VectorXd yf = full.InitialState(e.qs);
-  const Vec3<double> qs_reaction = ForceOnInnerRing(full, yf.data());
-  EXPECT_NEAR(qs_reaction(0), -op.axial_load, 1e-3 * op.axial_load);
-  EXPECT_NEAR(qs_reaction(1), 0.0, 1e-3 * op.radial_load);
-  EXPECT_NEAR(qs_reaction(2), -op.radial_load, 1e-3 * op.radial_load);
+  const Vec3<double> at_qs = full.ForceOnInnerRing(0.0, yf.data());
+  EXPECT_NEAR(at_qs(0), -op.axial_load, 1e-3 * op.axial_load);
+  EXPECT_NEAR(at_qs(1), 0.0, 1e-3 * op.radial_load);
+  EXPECT_NEAR(at_qs(2), -op.radial_load, 1e-3 * op.radial_load);
 
   const DaeFormulation dae(*e.system);
   const Eigen::VectorXd y = e.system->InitialState(e.qs);
@@ -163,9 +154,16 @@ TEST(BearingDae, PrescribedRingReactionWithAndWithoutTheConstraint) {
   IdaIntegrator ida(dae, 0.0, y, dae.DerivativeGuess(0.0, y), o);
   Eigen::VectorXd y0, yp0;
   ida.CalcInitialConditions(1.0, &y0, &yp0);
-  const Vec3<double> constrained = ForceOnInnerRing(*e.system, y0.data());
-  EXPECT_NEAR(constrained(0), -16803.0, 20.0);
-  EXPECT_NEAR(constrained(2), -4287.0, 20.0);
+  const Vec3<double> balanced = e.system->ForceOnInnerRing(0.0, y0.data());
+  EXPECT_NEAR(balanced(0), -op.axial_load, 1e-6 * op.axial_load);
+  EXPECT_NEAR(balanced(1), 0.0, 1e-6 * op.axial_load);
+  EXPECT_NEAR(balanced(2), -op.radial_load, 1e-6 * op.axial_load);
+  // The ring moves by a fraction of the contact approach (≈ 20 µm), away from the load.
+  const Vec3<double> shift =
+      e.system->prescribed_ring_position() - e.qs.ring_displacement.head<3>();
+  EXPECT_GT(shift.norm(), 0.1e-6);
+  EXPECT_LT(shift.norm(), 5e-6);
+  EXPECT_GT(shift(0), 0.0);
 }
 
 TEST(BearingDae, JacobianMatchesFiniteDifferencesOfTheResidualIncludingCj) {
