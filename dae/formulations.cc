@@ -1,5 +1,6 @@
 #include "dae/formulations.h"
 
+#include <Eigen/LU>
 #include <cmath>
 #include <stdexcept>
 
@@ -36,6 +37,24 @@ double DaeFormulation::ConstraintResidual(double tau, const Eigen::VectorXd& y) 
     if (ids_[i] == 0.0) worst = std::max(worst, std::fabs(f(i)));
   }
   return worst;
+}
+
+Eigen::MatrixXd DaeFormulation::ReducedJacobian(double tau, const Eigen::VectorXd& y,
+                                                std::vector<int>* rows) const {
+  Eigen::SparseMatrix<double> sparse;
+  system_.Jacobian(tau, y.data(), &sparse);
+  const Eigen::MatrixXd j(sparse);
+  std::vector<int> d, a;
+  for (int i = 0; i < size(); ++i) (ids_[i] == 1.0 ? d : a).push_back(i);
+  auto block = [&j](const std::vector<int>& r, const std::vector<int>& c) {
+    Eigen::MatrixXd m(r.size(), c.size());
+    for (size_t p = 0; p < r.size(); ++p) {
+      for (size_t q = 0; q < c.size(); ++q) m(p, q) = j(r[p], c[q]);
+    }
+    return m;
+  };
+  if (rows) *rows = d;
+  return block(d, d) - block(d, a) * block(a, a).partialPivLu().solve(block(a, d));
 }
 
 void DaeFormulation::Jacobian(double tau, double cj, const double* y, const double*,

@@ -58,6 +58,12 @@ class DaeFormulation : public DaeSystem {
   Eigen::VectorXd DerivativeGuess(double tau, const Eigen::VectorXd& y) const;
   // max |g|/F* over the algebraic rows at (τ, y).
   double ConstraintResidual(double tau, const Eigen::VectorXd& y) const;
+  // Jacobian of the ODE on the constraint manifold, J_dd − J_da J_aa⁻¹ J_ad (d: differential,
+  // a: algebraic rows and columns of ∂f/∂y), in units of 1/T*: what the constrained
+  // formulation integrates. Its eigenvalues measure the stiffness left after the constraint.
+  // `rows` (optional) receives the state index of each of its rows.
+  Eigen::MatrixXd ReducedJacobian(double tau, const Eigen::VectorXd& y,
+                                  std::vector<int>* rows = nullptr) const;
 
  private:
   const BearingSystem& system_;

@@ -75,20 +75,8 @@ int main(int argc, char** argv) {
   ida.CalcInitialConditions(c.solver.output_interval, &y, &yp);
   double tau = 0.0;
   ida.Advance(tau_end, &tau, &y);
-  Eigen::SparseMatrix<double> jac;
-  dae_system.Jacobian(tau, y.data(), &jac);
-  const Eigen::MatrixXd j(jac);
-  std::vector<int> d, a;
-  const std::vector<double> ids = l.DifferentialIds();
-  for (int i = 0; i < l.size(); ++i) (ids[i] == 1.0 ? d : a).push_back(i);
-  auto block = [&j](const std::vector<int>& r, const std::vector<int>& s) {
-    Eigen::MatrixXd m(r.size(), s.size());
-    for (size_t p = 0; p < r.size(); ++p) {
-      for (size_t q = 0; q < s.size(); ++q) m(p, q) = j(r[p], s[q]);
-    }
-    return m;
-  };
-  const Eigen::MatrixXd reduced = block(d, d) - block(d, a) * block(a, a).lu().solve(block(a, d));
+  std::vector<int> d;
+  const Eigen::MatrixXd reduced = dae.ReducedJacobian(tau, y, &d);
   std::printf("%s at %.0f rpm, t = %.4g s (τ = %.1f)\n", c.name.c_str(),
               c.operating.inner_speed * 60.0 / (2.0 * std::numbers::pi),
               tau * dae_system.scales().time, tau);
@@ -96,6 +84,7 @@ int main(int argc, char** argv) {
         dae_system.scales().time, tau_rev);
   const BearingSystem full_system(model, FormulationKind::kFull, DynamicsOptions{}, qs);
   const Eigen::VectorXd yf = full_system.InitialState(qs);
+  Eigen::SparseMatrix<double> jac;
   full_system.Jacobian(0.0, yf.data(), &jac);
   std::vector<int> all(full_system.layout().size());
   for (int i = 0; i < full_system.layout().size(); ++i) all[i] = i;

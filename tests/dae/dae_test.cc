@@ -1,7 +1,9 @@
 // Tests of the IDA + KLU wrapper and of the index-1 DAE formulation of the bearing.
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
+#include <complex>
 #include <numbers>
 
 #include "dae/formulations.h"
@@ -164,6 +166,47 @@ TEST(BearingDae, PrescribedRingCarriesTheAppliedLoadWithAndWithoutTheConstraint)
   EXPECT_GT(shift.norm(), 0.1e-6);
   EXPECT_LT(shift.norm(), 5e-6);
   EXPECT_GT(shift(0), 0.0);
+}
+
+// Largest |λ| T* of the constrained system (DAE with its algebraic rows eliminated) at the
+// consistent start of the engine bearing at `rpm`, and that eigenvalue.
+std::complex<double> LargestConstrainedEigenvalue(double rpm) {
+  BearingCase c = ReadCaseFile(kCase);
+  c.solver.traction_strips = 8;
+  c.solver.traction_points = 2;
+  c.operating.inner_speed = rpm * 2.0 * std::numbers::pi / 60.0;
+  const BearingModel model(c, QuasiStaticModelOptions(c));
+  const QuasiStaticSolution qs = SolveQuasiStatic(model);
+  const BearingSystem system(model, FormulationKind::kDae, DynamicsOptions{}, qs);
+  const DaeFormulation dae(system);
+  const Eigen::VectorXd y = system.InitialState(qs);
+  IntegratorOptions o;
+  o.rtol = 1e-6;
+  o.atol = o.rtol * TypicalStateMagnitudes(system.layout());
+  IdaIntegrator ida(dae, 0.0, y, dae.DerivativeGuess(0.0, y), o);
+  Eigen::VectorXd y0, yp0;
+  ida.CalcInitialConditions(1.0, &y0, &yp0);
+  const Eigen::VectorXcd l =
+      Eigen::EigenSolver<Eigen::MatrixXd>(dae.ReducedJacobian(0.0, y0)).eigenvalues();
+  int k = 0;
+  l.cwiseAbs().maxCoeff(&k);
+  return l(k);
+}
+
+// The constraint leaves the traction stiffness of ball spin and orbit: the slope of the traction
+// curve at zero slip, η_t/(p h), grows as the film thins with the speed (h ∝ u^0.67). At the
+// seed's 20 000 rpm the constrained system is not stiff (|λ| T* ≈ 4 at the start with the full
+// quadrature, ≈ 3 later; explicit RK is then accuracy-limited); at 2000 rpm |λ| T* ≈ 310 on the
+// negative real axis (ball spin), which forces explicit RK to ≈ 2.3e4 steps per revolution
+// (studies/dae_vs_ode).
+TEST(BearingDae, ConstrainedSystemIsStiffAtLowSpeedOnly) {
+  const std::complex<double> fast = LargestConstrainedEigenvalue(20000.0);
+  const std::complex<double> slow = LargestConstrainedEigenvalue(2000.0);
+  EXPECT_LT(std::abs(fast), 10.0) << fast;
+  EXPECT_GT(std::abs(slow), 100.0) << slow;
+  EXPECT_GT(std::abs(slow) / std::abs(fast), 30.0);
+  EXPECT_LT(slow.real(), 0.0);
+  EXPECT_LT(std::abs(slow.imag()), 1e-3 * std::abs(slow)) << "traction damping is real";
 }
 
 TEST(BearingDae, JacobianMatchesFiniteDifferencesOfTheResidualIncludingCj) {
