@@ -3,6 +3,8 @@
 // differential and how the balls' axial/radial positions are obtained.
 #pragma once
 
+#include <complex>
+
 #include "dae/bearing_system.h"
 #include "dae/ida_integrator.h"
 #include "dae/ode_integrators.h"
@@ -69,6 +71,12 @@ class DaeFormulation : public DaeSystem {
   const BearingSystem& system_;
   std::vector<double> ids_;
 };
+
+// The eigenvalue of largest modulus [1/s] of the constrained system (ReducedJacobian) at the
+// quasi-static start, balls in their constrained equilibrium: the stiffness the RAPIDREB
+// constraint leaves (traction on ball spin and orbit). Explicit RK is stable for h ≲ 3.3/|λ|.
+std::complex<double> LargestConstrainedEigenvalue(const BearingModel& model,
+                                                  const QuasiStaticSolution& start);
 
 // Absolute tolerances per state: rtol × the typical size of each scaled entry (DESIGN.md §5;
 // none is absolute on an unbounded angle, since angles are offsets from the reference orbit).

@@ -237,6 +237,25 @@ int RunDynamics(const BearingCase& c, const RunOptions& options) {
                                : constrained ? FormulationKind::kConstrained
                                              : FormulationKind::kFull;
   const BearingSystem system(model, kind, DynamicsOptions{}, qs.solution);
+  // The stiffness the RAPIDREB constraint leaves (traction on ball spin and orbit), and the step
+  // count per shaft revolution it forces on explicit RK (DP5: |λ h| ≤ 3.3).
+  const double stiffness = std::abs(LargestConstrainedEigenvalue(model, qs.solution));
+  const double shaft_period =
+      2.0 * std::numbers::pi /
+      std::max(std::fabs(c.operating.inner_speed - c.operating.outer_speed), 1e-9);
+  const double explicit_steps = shaft_period * stiffness / 3.3;
+  {
+    std::ostringstream note;
+    note << "constrained system: largest eigenvalue " << stiffness
+         << " 1/s; explicit RK is stable for h <= " << 3.3 / stiffness << " s, at least "
+         << std::lround(explicit_steps) << " steps per shaft revolution";
+    log.Append(note.str());
+    if (options.formulation == "constrained" && options.integrator == "erk" &&
+        explicit_steps > 2000.0) {
+      std::cerr << "note: " << note.str()
+                << " (traction stiffness); --formulation dae is not bound by it\n";
+    }
+  }
   if (!system.layout().free_ring()) {
     const Vec3<double> p = system.prescribed_ring_position() * 1e6;
     const Vec3<double> q = qs.solution.ring_displacement.head<3>() * 1e6;
@@ -479,7 +498,9 @@ int RunDynamics(const BearingCase& c, const RunOptions& options) {
       {"linear_setups", st.linear_setups},
       {"integrator_name", integrator_name},
       {"initial_constraint_residual", initial_residual},
-      {"quasistatic_cage_speed_rpm", qs.solution.cage_speed * 60.0 / (2.0 * std::numbers::pi)}};
+      {"quasistatic_cage_speed_rpm", qs.solution.cage_speed * 60.0 / (2.0 * std::numbers::pi)},
+      {"constrained_largest_eigenvalue_per_s", stiffness},
+      {"explicit_stability_steps_per_rev", explicit_steps}};
   WriteRunSummary(summary, dir / "summary.json");
   std::ostringstream done;
   done << "finished: " << summary.message << "; " << st.steps << " steps, " << st.rhs_evaluations

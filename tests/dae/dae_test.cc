@@ -168,29 +168,15 @@ TEST(BearingDae, PrescribedRingCarriesTheAppliedLoadWithAndWithoutTheConstraint)
   EXPECT_GT(shift(0), 0.0);
 }
 
-// Largest |λ| T* of the constrained system (DAE with its algebraic rows eliminated) at the
-// consistent start of the engine bearing at `rpm`, and that eigenvalue.
-std::complex<double> LargestConstrainedEigenvalue(double rpm) {
+// Largest eigenvalue of the constrained system at the quasi-static start of the engine bearing
+// at `rpm` (8×2 quadrature), in units of 1/T*.
+std::complex<double> LargestConstrainedEigenvalueAt(double rpm) {
   BearingCase c = ReadCaseFile(kCase);
   c.solver.traction_strips = 8;
   c.solver.traction_points = 2;
   c.operating.inner_speed = rpm * 2.0 * std::numbers::pi / 60.0;
   const BearingModel model(c, QuasiStaticModelOptions(c));
-  const QuasiStaticSolution qs = SolveQuasiStatic(model);
-  const BearingSystem system(model, FormulationKind::kDae, DynamicsOptions{}, qs);
-  const DaeFormulation dae(system);
-  const Eigen::VectorXd y = system.InitialState(qs);
-  IntegratorOptions o;
-  o.rtol = 1e-6;
-  o.atol = o.rtol * TypicalStateMagnitudes(system.layout());
-  IdaIntegrator ida(dae, 0.0, y, dae.DerivativeGuess(0.0, y), o);
-  Eigen::VectorXd y0, yp0;
-  ida.CalcInitialConditions(1.0, &y0, &yp0);
-  const Eigen::VectorXcd l =
-      Eigen::EigenSolver<Eigen::MatrixXd>(dae.ReducedJacobian(0.0, y0)).eigenvalues();
-  int k = 0;
-  l.cwiseAbs().maxCoeff(&k);
-  return l(k);
+  return LargestConstrainedEigenvalue(model, SolveQuasiStatic(model)) * c.solver.time_scale;
 }
 
 // The constraint leaves the traction stiffness of ball spin and orbit: the slope of the traction
@@ -200,8 +186,8 @@ std::complex<double> LargestConstrainedEigenvalue(double rpm) {
 // negative real axis (ball spin), which forces explicit RK to ≈ 2.3e4 steps per revolution
 // (studies/dae_vs_ode).
 TEST(BearingDae, ConstrainedSystemIsStiffAtLowSpeedOnly) {
-  const std::complex<double> fast = LargestConstrainedEigenvalue(20000.0);
-  const std::complex<double> slow = LargestConstrainedEigenvalue(2000.0);
+  const std::complex<double> fast = LargestConstrainedEigenvalueAt(20000.0);
+  const std::complex<double> slow = LargestConstrainedEigenvalueAt(2000.0);
   EXPECT_LT(std::abs(fast), 10.0) << fast;
   EXPECT_GT(std::abs(slow), 100.0) << slow;
   EXPECT_GT(std::abs(slow) / std::abs(fast), 30.0);
