@@ -59,3 +59,16 @@ for rpm in 2000 5000 10000 20000; do
 done
 /usr/bin/python3 "$root/studies/dae_vs_ode/plot_speed_sweep.py" "$sweep" "$out/speed_sweep.png"
 cat "$sweep"
+
+# Equal accuracy at 2000 rpm: constrained and dae at several tolerances against the constrained
+# model at rtol 1e-6 (stability-bound ERK accumulates error over its 2.5e4 steps per revolution).
+low="$out/cases/engine_100mm_2000rpm.yaml"
+for f in "constrained erk 1e-6" "dae ida 1e-5" "dae ida 1e-6" "dae ida 1e-7"; do
+  set -- $f
+  d="$out/speed_2000/$1_$2_$3"
+  [ -f "$d/summary.json" ] || "$bin" run "$low" --formulation "$1" --integrator "$2" --rtol "$3" \
+      --revs 1 --out "$d" --no-progress > /dev/null 2>&1 || echo "run $d failed" >&2
+done
+"$compare" "$out/speed_2000/constrained_erk_1e-6" "$out/speed_2000/constrained_erk" \
+    "$out/speed_2000/dae_ida" "$out"/speed_2000/dae_ida_1e-* > "$out/equal_accuracy_2000rpm.csv"
+cat "$out/equal_accuracy_2000rpm.csv"
