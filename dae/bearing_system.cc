@@ -41,10 +41,8 @@ BearingSystem::BearingSystem(const BearingModel& model, FormulationKind kind,
 }
 
 Vec3<double> BearingSystem::ForceOnInnerRing(double tau, const double* y) const {
-  const StateLayout& l = layout_;
-  if (l.kind() == FormulationKind::kConstrained) SolveBallPositions(tau, y);
   Vec3<double> f = Vec3<double>::Zero();
-  for (int j = 0; j < l.balls(); ++j) f += BallDiagnostics(j, tau, y).force_on_inner;
+  for (int j = 0; j < layout_.balls(); ++j) f += BallDiagnostics(j, tau, y).force_on_inner;
   if (model_.input().cage.guidance == CageGuidance::kInnerRace) {
     for (const auto& land : LandDiagnostics(y)) f += land.force_on_race;
   }
@@ -61,19 +59,8 @@ void BearingSystem::BalancePrescribedRing(const QuasiStaticSolution& start) {
   auto residual = [&](const Vec3<double>& position) {
     prescribed_ring_.position = position;
     SolveBallPositions(0.0, y.data());
-    if (layout_.kind() == FormulationKind::kDae) {
-      for (int j = 0; j < layout_.balls(); ++j) {
-        y(layout_.Ball(j) + layout_.Axial()) = positions_[j](0) / scales_.length;
-        y(layout_.Ball(j) + layout_.Radial()) =
-            (positions_[j](1) - model_.pitch_radius()) / scales_.length;
-      }
-    }
-    Vec3<double> f = applied;
-    for (int j = 0; j < layout_.balls(); ++j) f += BallDiagnostics(j, 0.0, y.data()).force_on_inner;
-    if (model_.input().cage.guidance == CageGuidance::kInnerRace) {
-      for (const auto& land : LandDiagnostics(y.data())) f += land.force_on_race;
-    }
-    return f;
+    StoreBallPositions(y.data());
+    return Vec3<double>(applied + ForceOnInnerRing(0.0, y.data()));
   };
   Vec3<double> p = prescribed_ring_.position;
   const double tolerance = 1e-8 * std::max(applied.norm(), scales_.force);
@@ -279,6 +266,15 @@ void BearingSystem::BodyTerms(const T* y_cage, const T* y_ring, T* rate_cage, T*
     rate_ring[7] += ts * dr.tilt(1);
     rate_ring[8] += ts * ts * dr.tilt_rate(0);
     rate_ring[9] += ts * ts * dr.tilt_rate(1);
+  }
+}
+
+void BearingSystem::StoreBallPositions(double* y) const {
+  const StateLayout& l = layout_;
+  if (l.kind() != FormulationKind::kDae) return;
+  for (int j = 0; j < l.balls(); ++j) {
+    y[l.Ball(j) + l.Axial()] = positions_[j](0) / scales_.length;
+    y[l.Ball(j) + l.Radial()] = (positions_[j](1) - model_.pitch_radius()) / scales_.length;
   }
 }
 

@@ -61,6 +61,9 @@ class BearingSystem {
   void SolveBallPositions(double tau, const double* y) const;
   // Starts the warm start from a quasi-static solution.
   void SetBallPositions(const QuasiStaticSolution& qs) const;
+  // dae layout: writes the last solved positions into the balls' algebraic (x, r) slots of y
+  // (scaled), so that y satisfies the equilibrium; other layouts: nothing.
+  void StoreBallPositions(double* y) const;
   // The warm start itself, for checkpoints.
   const std::vector<Eigen::Vector2d>& ball_positions() const { return positions_; }
   void set_ball_positions(std::vector<Eigen::Vector2d> p) const { positions_ = std::move(p); }
@@ -73,7 +76,7 @@ class BearingSystem {
   // The prescribed inner ring's position [m] (its displacement from the concentric position).
   const Vec3<double>& prescribed_ring_position() const { return prescribed_ring_.position; }
   // Sum of the ball and land contact forces on the inner ring [N] at a state of this layout (the
-  // constrained formulation first solves the ball positions).
+  // constrained layout uses the last solved ball positions, as BallDiagnostics does).
   Vec3<double> ForceOnInnerRing(double tau, const double* y) const;
 
   // Per-ball diagnostics at a state (contacts, forces) for outputs.

@@ -73,15 +73,10 @@ void DaeFormulation::Jacobian(double tau, double cj, const double* y, const doub
 std::complex<double> LargestConstrainedEigenvalue(const BearingModel& model,
                                                   const QuasiStaticSolution& start) {
   const BearingSystem system(model, FormulationKind::kDae, DynamicsOptions{}, start);
-  const StateLayout& l = system.layout();
   Eigen::VectorXd y = system.InitialState(start);
   system.SetBallPositions(start);
   system.SolveBallPositions(0.0, y.data());
-  for (int j = 0; j < l.balls(); ++j) {
-    y(l.Ball(j) + l.Axial()) = system.ball_positions()[j](0) / system.scales().length;
-    y(l.Ball(j) + l.Radial()) =
-        (system.ball_positions()[j](1) - model.pitch_radius()) / system.scales().length;
-  }
+  system.StoreBallPositions(y.data());
   const DaeFormulation dae(system);
   const Eigen::VectorXcd l_eig =
       Eigen::EigenSolver<Eigen::MatrixXd>(dae.ReducedJacobian(0.0, y)).eigenvalues();
