@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "src/quasistatic/input_errors.h"
+
 namespace rebdyn {
 namespace {
 
@@ -18,13 +20,7 @@ constexpr double kCapacityConstantSi = 98.1;  // N mm^-1.8 (7450 lbf in^-1.8)
 constexpr double kMillimetresPerMetre = 1000.0;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-[[noreturn]] void ThrowBadInput(std::string_view function, std::string_view field, double value,
-                                std::string_view unit, std::string_view allowed) {
-  std::ostringstream msg;
-  msg << function << ": " << field << " = " << value << " " << unit << " is invalid; allowed "
-      << allowed;
-  throw std::invalid_argument(msg.str());
-}
+using quasistatic_internal::ThrowBadInput;
 
 void CheckGeometry(std::string_view function, const LifeGeometry& g) {
   if (!(g.ball_diameter > 0.0)) {

@@ -7,16 +7,12 @@
 #include <string>
 #include <string_view>
 
+#include "src/quasistatic/input_errors.h"
+
 namespace rebdyn {
 namespace {
 
-[[noreturn]] void ThrowBadInput(std::string_view function, std::string_view field, double value,
-                                std::string_view unit, std::string_view allowed) {
-  std::ostringstream msg;
-  msg << function << ": " << field << " = " << value << " " << unit << " is invalid; allowed "
-      << allowed;
-  throw std::invalid_argument(msg.str());
-}
+using quasistatic_internal::ThrowBadInput;
 
 void CheckAnnulus(std::string_view function, std::string_view name, const Annulus& part) {
   const std::string prefix(name);
