@@ -1,9 +1,7 @@
 // End-to-end tests of `rebdyn run`: outputs, exit codes and bit-identical checkpoint/resume.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -12,21 +10,13 @@
 #include <string>
 
 #include "src/io/time_series.h"
+#include "tests/cli/run_rebdyn.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-int RunRebdyn(const std::string& args, std::string* output = nullptr) {
-  const std::string cmd = std::string(REBDYN_BINARY_DIR) + "/rebdyn " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (size_t n = fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
-  const int status = pclose(pipe);
-  if (output) *output = out;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using rebdyn_cli_test::RunRebdyn;
 
 // The engine case with a coarse traction quadrature (8 strips × 1 point) so that a few
 // revolutions run in about a second; written to a fresh temporary folder.
@@ -73,13 +63,14 @@ TEST(RunCommand, ResumedRunIsBitIdenticalToAnUninterruptedOne) {
   const fs::path dir = FastCase();
   const std::string c = (dir / "case.yaml").string();
   const std::string common = " --formulation dae --checkpoint-every 1 --no-progress";
-  ASSERT_EQ(RunRebdyn("run " + c + " --revs 4" + common + " --out " + (dir / "a").string()), 0);
-  ASSERT_EQ(RunRebdyn("run " + c + " --revs 2" + common + " --out " + (dir / "b").string()), 0);
-  ASSERT_TRUE(fs::exists(dir / "b" / "checkpoint.json"));
-  std::string out;
   ASSERT_EQ(
-      RunRebdyn("run " + c + " --revs 4" + common + " --resume " + (dir / "b").string(), &out), 0)
-      << out;
+      RunRebdyn("run " + c + " --revs 4" + common + " --out " + (dir / "a").string()).exit_code, 0);
+  ASSERT_EQ(
+      RunRebdyn("run " + c + " --revs 2" + common + " --out " + (dir / "b").string()).exit_code, 0);
+  ASSERT_TRUE(fs::exists(dir / "b" / "checkpoint.json"));
+  const auto resumed =
+      RunRebdyn("run " + c + " --revs 4" + common + " --resume " + (dir / "b").string());
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
   ExpectIdentical(dir / "a", dir / "b");
   // The summary's counters continue across the restart.
   nlohmann::json sa, sb;
@@ -97,7 +88,8 @@ TEST(RunCommand, WritesTheSummaryAndRejectsBadOptions) {
   ASSERT_EQ(RunRebdyn("run " + c +
                       " --formulation full --integrator erk --revs 0.2 --no-progress"
                       " --out " +
-                      (dir / "full").string()),
+                      (dir / "full").string())
+                .exit_code,
             0);
   nlohmann::json s;
   std::ifstream(dir / "full" / "summary.json") >> s;
@@ -106,11 +98,14 @@ TEST(RunCommand, WritesTheSummaryAndRejectsBadOptions) {
   EXPECT_GT(s.at("steps").get<long>(), 10);
   // The cage starts at the quasi-static speed (8985 rpm with this quadrature ± 1 %).
   EXPECT_NEAR(s.at("mean_cage_speed_rpm").get<double>(), 8985.0, 90.0);
-  std::string out;
-  EXPECT_EQ(RunRebdyn("run " + c + " --formulation dae --integrator bdf", &out), 1);
-  EXPECT_NE(out.find("--formulation dae integrates with --integrator ida"), std::string::npos);
-  EXPECT_EQ(RunRebdyn("run " + c + " --revs 1 --resume " + (dir / "nowhere").string(), &out), 1);
-  EXPECT_NE(out.find("no checkpoint to resume from"), std::string::npos) << out;
+  const auto wrong = RunRebdyn("run " + c + " --formulation dae --integrator bdf");
+  EXPECT_EQ(wrong.exit_code, 1);
+  EXPECT_NE(wrong.output.find("--formulation dae integrates with --integrator ida"),
+            std::string::npos);
+  const auto missing = RunRebdyn("run " + c + " --revs 1 --resume " + (dir / "nowhere").string());
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE(missing.output.find("no checkpoint to resume from"), std::string::npos)
+      << missing.output;
 }
 
 }  // namespace
@@ -121,13 +116,10 @@ TEST(QuasiStaticCommand, JsonHasTheContractKeysWithTheSolution) {
   // DESIGN.md §6 JSON contract, on the fast (race-control) hypothesis.
   const fs::path dir = FastCase();
   const fs::path json = dir / "qs.json";
-  std::string out;
-  ASSERT_EQ(RunRebdyn("quasistatic " + (dir / "case.yaml").string() + " --speeds outer --json " +
-                          json.string(),
-                      &out),
-            0)
-      << out;
-  EXPECT_NE(out.find("Rolling elements"), std::string::npos);
+  const auto qs = RunRebdyn("quasistatic " + (dir / "case.yaml").string() +
+                            " --speeds outer --json " + json.string());
+  ASSERT_EQ(qs.exit_code, 0) << qs.output;
+  EXPECT_NE(qs.output.find("Rolling elements"), std::string::npos);
   nlohmann::json j;
   std::ifstream(json) >> j;
   for (const char* key : {"cage_speed_rpm", "inner_ring_displacement", "reaction_moment_Nm",
