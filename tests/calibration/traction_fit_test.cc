@@ -82,24 +82,24 @@ void ExpectWithinTwoSigma(const ParameterFit& fit, const std::vector<double>& tr
   }
 }
 
-// Mean reported σ over the empirical standard deviation of the estimates, per parameter.
-std::vector<double> ErrorRatios(const std::vector<std::vector<double>>& values,
-                                const std::vector<std::vector<double>>& errors) {
-  const size_t k = values.front().size();
-  const double n = static_cast<double>(values.size());
-  std::vector<double> ratios;
+// Over repeated fits to independent draws: the mean reported σ of each parameter lies within
+// ×1.5 of the empirical standard deviation of its estimates.
+void ExpectErrorsMatchTheScatter(const std::vector<std::vector<FittedParameter>>& draws) {
+  const size_t k = draws.front().size();
+  const double n = static_cast<double>(draws.size());
   for (size_t i = 0; i < k; ++i) {
     double mean = 0.0;
     double mean_error = 0.0;
-    for (size_t d = 0; d < values.size(); ++d) {
-      mean += values[d][i] / n;
-      mean_error += errors[d][i] / n;
+    for (const auto& d : draws) {
+      mean += d[i].value / n;
+      mean_error += d[i].standard_error / n;
     }
     double variance = 0.0;
-    for (const auto& v : values) variance += (v[i] - mean) * (v[i] - mean) / (n - 1.0);
-    ratios.push_back(mean_error / std::sqrt(variance));
+    for (const auto& d : draws) variance += (d[i].value - mean) * (d[i].value - mean) / (n - 1.0);
+    const double ratio = mean_error / std::sqrt(variance);
+    EXPECT_GT(ratio, 1.0 / 1.5) << "parameter " << i;
+    EXPECT_LT(ratio, 1.5) << "parameter " << i;
   }
-  return ratios;
 }
 
 TEST(GuptaFit, RecoversTruthWithinTwoSigmaWithPhysicalFeatures) {
@@ -125,25 +125,13 @@ TEST(GuptaFit, RecoversTruthWithinTwoSigmaWithPhysicalFeatures) {
 }
 
 TEST(GuptaFit, StandardErrorsMatchTheScatterOverRepeatedDraws) {
-  std::vector<std::vector<double>> values;
-  std::vector<std::vector<double>> errors;
+  std::vector<std::vector<FittedParameter>> draws;
   for (std::uint64_t seed = 100; seed < 300; ++seed) {
     const CalibrationResult r =
         Calibrate(GuptaData(seed), SeedSetup(), CalibrationModel::kGupta, PlainLeastSquares());
-    std::vector<double> v;
-    std::vector<double> e;
-    for (const FittedParameter& p : r.conditions[0].fit.parameters) {
-      v.push_back(p.value);
-      e.push_back(p.standard_error);
-    }
-    values.push_back(v);
-    errors.push_back(e);
+    draws.push_back(r.conditions[0].fit.parameters);
   }
-  const std::vector<double> ratios = ErrorRatios(values, errors);
-  for (size_t i = 0; i < ratios.size(); ++i) {
-    EXPECT_GT(ratios[i], 1.0 / 1.5) << "parameter " << i;
-    EXPECT_LT(ratios[i], 1.5) << "parameter " << i;
-  }
+  ExpectErrorsMatchTheScatter(draws);
 }
 
 TEST(LubricantFit, RecoversCode3TruthWithinTwoSigma) {
@@ -158,25 +146,13 @@ TEST(LubricantFit, RecoversCode3TruthWithinTwoSigma) {
 
 TEST(LubricantFit, StandardErrorsMatchTheScatterOverRepeatedDraws) {
   const Lubricant truth = MilL7808Base();
-  std::vector<std::vector<double>> values;
-  std::vector<std::vector<double>> errors;
+  std::vector<std::vector<FittedParameter>> draws;
   for (std::uint64_t seed = 500; seed < 540; ++seed) {
     const CalibrationResult r = Calibrate(LubricantData(truth, seed), SeedSetup(),
                                           CalibrationModel::kLubricant, PlainLeastSquares());
-    std::vector<double> v;
-    std::vector<double> e;
-    for (const FittedParameter& p : r.fit.parameters) {
-      v.push_back(p.value);
-      e.push_back(p.standard_error);
-    }
-    values.push_back(v);
-    errors.push_back(e);
+    draws.push_back(r.fit.parameters);
   }
-  const std::vector<double> ratios = ErrorRatios(values, errors);
-  for (size_t i = 0; i < ratios.size(); ++i) {
-    EXPECT_GT(ratios[i], 1.0 / 1.5) << "parameter " << i;
-    EXPECT_LT(ratios[i], 1.5) << "parameter " << i;
-  }
+  ExpectErrorsMatchTheScatter(draws);
 }
 
 // Largest |κ_fit − κ_true| over the data's slips [-].
