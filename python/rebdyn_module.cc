@@ -298,7 +298,7 @@ PYBIND11_MODULE(_rebdyn, m) {
          const std::string& formulation, const std::string& integrator, double revolutions,
          double end_time, double rtol, int threads, double output_interval,
          const std::string& output_dir, bool overwrite, bool resume, bool csv,
-         int checkpoint_every) {
+         int checkpoint_every, int output_digits) {
         RunOptions o;
         o.formulation = formulation;
         o.integrator = integrator;
@@ -312,12 +312,13 @@ PYBIND11_MODULE(_rebdyn, m) {
         o.resume = resume;
         o.csv = csv;
         o.checkpoint_every = checkpoint_every;
+        o.output_digits = output_digits;
         return Run(path, text, o);
       },
       py::arg("path"), py::arg("text"), py::arg("formulation"), py::arg("integrator"),
       py::arg("revolutions"), py::arg("end_time"), py::arg("rtol"), py::arg("threads"),
       py::arg("output_interval"), py::arg("output_dir"), py::arg("overwrite"), py::arg("resume"),
-      py::arg("csv"), py::arg("checkpoint_every"),
+      py::arg("csv"), py::arg("checkpoint_every"), py::arg("output_digits"),
       "RunDynamics (`rebdyn run`) into output_dir; returns the exit code.");
   m.def("read_time_series", &ReadRunTimeSeries, py::arg("path"),
         "A run's timeseries.h5: time, channels (name, unit, description, columns, values).");

@@ -247,11 +247,12 @@ def read_run(folder):
 
 def run(case, formulation="dae", revs=1.0, out=None, *, t_end=None, integrator=None,
         rtol=None, threads=None, output_interval=None, overwrite=True, csv=False,
-        checkpoint_every=0, resume=False):
+        checkpoint_every=0, resume=False, output_digits=4):
     """A dynamic run (`rebdyn run`) from the quasi-static start: `revs` shaft revolutions (or
     `t_end` [s]) with formulation auto|dae|constrained|full (None: the case's), into the folder
     `out` (None: a new temporary folder); returns its Run. integrator, rtol, threads,
-    output_interval [s] default to the case's (as the CLI's options do). overwrite=True
+    output_interval [s] default to the case's (as the CLI's options do); output_digits:
+    significant digits stored per value (2..16, as --output-digits). overwrite=True
     replaces a previous run's files in `out` (not with resume). Raises InputError for bad
     input, SolverError when the solver fails (the outputs so far stay in `out`),
     KeyboardInterrupt on Ctrl-C (after the current output row, with a checkpoint:
@@ -267,7 +268,8 @@ def run(case, formulation="dae", revs=1.0, out=None, *, t_end=None, integrator=N
                        rtol=float(rtol or 0.0), threads=int(threads or 0),
                        output_interval=float(output_interval or 0.0), output_dir=out,
                        overwrite=bool(overwrite) and not resume, resume=bool(resume),
-                       csv=bool(csv), checkpoint_every=int(checkpoint_every))
+                       csv=bool(csv), checkpoint_every=int(checkpoint_every),
+                       output_digits=int(output_digits))
     if code in (130, 143):
         raise KeyboardInterrupt("run interrupted; the checkpoint is in " + out)
     if code != 0:

@@ -53,7 +53,9 @@ def test_values_agree_with_the_summary(engine_run):
     assert np.max(pocket) == s["max_ball_cage_force_N"]
     assert np.max(engine_run.series["cage_land/normal_force"]) == s["max_cage_land_force_N"]
     cage_rpm = engine_run.series["cage/angular_velocity_x"] * 60 / (2 * math.pi)
-    assert cage_rpm[0] == pytest.approx(s["details"]["quasistatic_cage_speed_rpm"], rel=1e-9)
+    # Stored with 14 significand bits (output_digits 4): relative error <= 2^-15 + 2^-24.
+    assert cage_rpm[0] == pytest.approx(s["details"]["quasistatic_cage_speed_rpm"],
+                                        rel=2**-15 + 2**-24)
     assert np.mean(cage_rpm) == pytest.approx(s["mean_cage_speed_rpm"], rel=1e-3)
     # The run starts from the quasi-static solution: the thrust the balls carry at the inner
     # race (Σ Q sin α) is the quasi-static one at t = 0 and stays within 1 % of it.

@@ -270,7 +270,7 @@ class DynamicRun {
   RunExitStatus status_{RunExitStatus::kOk};
   std::string message_;
   std::optional<Checkpoint> checkpoint_;         // resume: what the previous run left
-  std::optional<TimeSeriesData> previous_rows_;  // resume: the rows it wrote
+  std::optional<TimeSeriesReader> previous_rows_;  // resume: the rows it wrote
 };
 
 DynamicRun::DynamicRun(const BearingCase& c, const RunOptions& options)
@@ -291,6 +291,7 @@ CheckpointOwner DynamicRun::Owner() const {
   o.integrator = options_.integrator;
   o.rtol = integrator_options_.rtol;
   o.output_interval = dt_out_;
+  o.output_digits = options_.output_digits;
   o.state_layout = DescribeStateLayout(formulation_->layout());
   o.state_size = formulation_->layout().size();
   o.workspace_size = static_cast<std::int64_t>(formulation_->Workspace().size());
@@ -379,6 +380,7 @@ void DynamicRun::Build() {
                    {"integrator", integrator_->name()},
                    {"rtol", io.rtol},
                    {"output_interval_s", dt_out_},
+                   {"output_digits", options_.output_digits},
                    {"end_time_s", end_time_},
                    {"threads", dynamics.threads},
                    {"dae_constraint", case_.solver.dae_constraint},
@@ -388,6 +390,8 @@ void DynamicRun::Build() {
                    {"resume", options_.resume}}}};
   TimeSeriesWriterOptions wo;
   wo.hdf5_path = dir_ / kTimeSeriesFileName;
+  wo.deflate_level = 4;
+  wo.significand_bits = OutputSignificandBits(options_.output_digits);
   if (options_.csv) wo.csv_path = dir_ / kTimeSeriesCsvFileName;
   wo.file_attributes = {{"case_name", case_.name},
                         {"case_file", case_.source_file},
@@ -436,7 +440,7 @@ void DynamicRun::ReadCheckpointAndRows(const std::filesystem::path& rows_path) {
     throw InputError(problems);
   }
   try {
-    previous_rows_ = ReadTimeSeries(rows_path);
+    previous_rows_.emplace(rows_path);
   } catch (const std::runtime_error& e) {
     throw InputError(
         {rows_path.string() + ": cannot read the rows of the run to resume (" + e.what() + ")"});
@@ -458,14 +462,18 @@ void DynamicRun::ResumeOrStart() {
     return;
   }
   const Checkpoint& cp = *checkpoint_;
-  for (std::int64_t r = 0; r < cp.rows; ++r) {
-    for (const TimeSeriesChannelData& ch : previous_rows_->channels) {
-      const int w = ch.channel.width();
-      row_->Set(*writer_->schema().Find(ch.channel.name),
-                std::span<const double>(ch.values.data() + r * w, w));
+  constexpr std::int64_t kBlock = 4096;  // rows read at a time: constant memory
+  for (std::int64_t first = 0; first < cp.rows; first += kBlock) {
+    const TimeSeriesData block = previous_rows_->Read(first, std::min(kBlock, cp.rows - first));
+    for (std::int64_t r = 0; r < block.rows(); ++r) {
+      for (const TimeSeriesChannelData& ch : block.channels) {
+        const int w = ch.channel.width();
+        row_->Set(*writer_->schema().Find(ch.channel.name),
+                  std::span<const double>(ch.values.data() + r * w, w));
+      }
+      AddToStatistics(block.time[r]);
+      writer_->Append(block.time[r], *row_);
     }
-    AddToStatistics(previous_rows_->time[r]);
-    writer_->Append(previous_rows_->time[r], *row_);
   }
   writer_->Flush();
   writer_->MoveTo(dir_ / kTimeSeriesFileName,
@@ -485,7 +493,7 @@ void DynamicRun::ResumeOrStart() {
 
 void DynamicRun::AppendRow(double dt) {
   const BearingObservables o = formulation_->Observe(state_);
-  statistics_.Add(o, dt);
+  statistics_.Add(o, dt, OutputSignificandBits(options_.output_digits));
   FillRow(o, statistics_, case_, ids_, row_.get());
   std::vector<double> pockets, lands;
   for (const BallDynamics<double>& d : o.balls) pockets.push_back(d.pocket.normal_load);
@@ -495,6 +503,7 @@ void DynamicRun::AppendRow(double dt) {
   row_->Set(ids_.ball_cage_peak_force, peaks.first(pockets.size()));
   row_->Set(ids_.cage_land_peak_force, peaks.subspan(pockets.size(), 2));
   std::fill(peaks_.begin(), peaks_.end(), 0.0);
+  row_->RoundValues(OutputSignificandBits(options_.output_digits));  // as timeseries.h5 holds it
   AddToStatistics(state_.t * ts_);
   writer_->Append(state_.t * ts_, *row_);
 }
@@ -679,6 +688,11 @@ int DynamicRun::Finish(int exit_code) {
 
 }  // namespace
 
+int OutputSignificandBits(int digits) {
+  const int bits = static_cast<int>(std::ceil(digits * std::log2(10.0)));
+  return std::min(digits <= 7 ? 23 : 52, bits);
+}
+
 std::string RunOptions::IsValid() const {
   if (formulation == "auto") {
     return integrator.empty() ? ""
@@ -692,6 +706,9 @@ std::string RunOptions::IsValid() const {
     return FieldProblem("--output-interval", output_interval, "s", "(0, inf)");
   }
   if (threads < 0) return "--threads must be >= 1";
+  if (output_digits < 2 || output_digits > 16) {
+    return FieldProblem("--output-digits", output_digits, "significant digits", "[2, 16]");
+  }
   if (resume && overwrite)
     return "--resume continues the run in DIR, --overwrite deletes it: give one";
   if (!(rtol >= 0 && rtol < 1)) return "--rtol must be in (0, 1)";

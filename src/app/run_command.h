@@ -25,6 +25,11 @@ struct RunOptions {
   double output_interval{0};        // [s] between output rows (if > 0); 0: the case's
                                     // solver.output_interval × T*
   double rtol{0};                   // 0: the case's solver.rtol
+  // Significant decimal digits kept per value of timeseries.h5 (not /time): 2..7 store float32
+  // rounded to OutputSignificandBits(digits) bits (7: float32 as is), 8..15 float64 rounded,
+  // 16 every double. Default 4 (relative error <= 3.1e-5): 13.5 KB per revolution of the
+  // engine case, where float32 takes 20 KB and float64 61 KB (studies/long_run).
+  int output_digits{4};
   // Steady-state statistics (summary.json "steady_state") from this shaft revolution on [-];
   // < 0: after the transient detected from the cage speed (src/analysis/steady_state.h).
   double settle_revolutions{-1};
@@ -48,6 +53,10 @@ struct RunOptions {
 
   std::string IsValid() const;
 };
+
+// Significand bits that keep `digits` significant decimal digits: ceil(digits log2 10), at most
+// 23 for digits <= 7 (float32) and 52.
+int OutputSignificandBits(int digits);
 
 // Runs the case; returns the process exit code (0 ok, 2 solver failure or a file not written,
 // 130/143 interrupted). Throws InputError for bad options, a folder in use or holding another

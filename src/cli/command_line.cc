@@ -193,6 +193,11 @@ int RunCommandLine(int argc, char** argv) {
                    "× T*)")
       ->check(kPositive);
   run_cmd
+      ->add_option("--output-digits", run.output_digits,
+                   "significant digits kept per value of timeseries.h5: 2..7 float32, 8..16 "
+                   "float64, 16 every double (default 4)")
+      ->check(CLI::Range(2, 16));
+  run_cmd
       ->add_option("--settle", run.settle_revolutions,
                    "steady-state statistics from this shaft revolution on (default: after the "
                    "transient, detected from the cage speed)")

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "src/base/stored_rounding.h"
+
 namespace rebdyn {
 
 BearingObservables ObserveBearing(const BearingSystem& system, double tau, const double* y,
@@ -50,17 +52,18 @@ BearingObservables ObserveBearing(const BearingSystem& system, double tau, const
   return o;
 }
 
-void RunStatistics::Add(const BearingObservables& o, double dt) {
+void RunStatistics::Add(const BearingObservables& o, double dt, int significand_bits) {
   for (const BallDynamics<double>& d : o.balls) {
-    max_pocket_force = std::max(max_pocket_force, std::fabs(d.pocket.normal_load));
+    max_pocket_force =
+        std::max(max_pocket_force, RoundToStored(std::fabs(d.pocket.normal_load), significand_bits));
   }
   for (const CageLandInteraction<double>& land : o.lands) {
-    max_land_force = std::max(max_land_force, land.normal_force);
+    max_land_force = std::max(max_land_force, RoundToStored(land.normal_force, significand_bits));
   }
   if (has_previous) load_slip_integral += 0.5 * (o.load_slip + previous_load_slip) * dt;
   previous_load_slip = o.load_slip;
   has_previous = true;
-  cage_speed_sum += o.cage_angular_velocity(0);
+  cage_speed_sum += RoundToStored(o.cage_angular_velocity(0), significand_bits);
   ++rows;
 }
 

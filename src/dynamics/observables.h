@@ -47,8 +47,10 @@ struct RunStatistics {
   double max_pocket_force{0};  // max |ball/cage normal load| [N]
   double max_land_force{0};    // max land normal force [N]
 
-  // Adds a row `dt` [s] after the previous one.
-  void Add(const BearingObservables& o, double dt);
+  // Adds a row `dt` [s] after the previous one; the cage speed is summed and the forces' maxima
+  // taken as a file with `significand_bits` stores them (RoundToStored), so that the rows kept
+  // give them exactly (the load-slip integral is kept unrounded).
+  void Add(const BearingObservables& o, double dt, int significand_bits = 52);
   double mean_cage_speed() const { return rows > 0 ? cage_speed_sum / rows : 0.0; }  // [rad/s]
 };
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
@@ -22,14 +24,14 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(IntegratorStats, steps, rhs_evaluations, jaco
                                    linear_setups, restarts, last_step, last_order,
                                    jacobian_nonzeros)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CheckpointOwner, rebdyn_version, case_hash, formulation,
-                                   integrator, rtol, output_interval, state_layout, state_size,
-                                   workspace_size)
+                                   integrator, rtol, output_interval, output_digits, state_layout,
+                                   state_size, workspace_size)
 
 namespace {
 
 using nlohmann::json;
 
-constexpr char kSchema[] = "rebdyn-checkpoint-5";
+constexpr char kSchema[] = "rebdyn-checkpoint-6";
 
 std::vector<double> ToVector(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
 
@@ -235,8 +237,8 @@ std::vector<std::string> CheckpointMismatches(const CheckpointOwner& found,
   return problems;
 }
 
-void CheckCheckpointFitsRun(const Checkpoint& c, const RunGrid& grid, const TimeSeriesData& series,
-                            const std::filesystem::path& path) {
+void CheckCheckpointFitsRun(const Checkpoint& c, const RunGrid& grid,
+                            const TimeSeriesReader& series, const std::filesystem::path& path) {
   std::vector<std::string> problems;
   const double t = c.state.t * grid.time_scale;  // [s]
   const double boundary_time = static_cast<double>(c.boundary) * grid.segment;
@@ -256,46 +258,57 @@ void CheckCheckpointFitsRun(const Checkpoint& c, const RunGrid& grid, const Time
                        ", expected the last row within one output interval (" +
                        Seconds(grid.output_interval) + ") before t = " + Seconds(t));
   }
+  const double last_time = c.rows >= 1 && c.rows <= series.rows()
+                               ? series.Read(c.rows - 1, 1).time.at(0)
+                               : std::numeric_limits<double>::quiet_NaN();
   if (c.rows > series.rows()) {
     problems.push_back("rows = " + std::to_string(c.rows) + ", expected at most the " +
                        std::to_string(series.rows()) + " rows of " + kTimeSeriesFileName);
-  } else if (series.time[c.rows - 1] != c.time) {
+  } else if (last_time != c.time) {
     problems.push_back("time = " + Seconds(c.time) + ", expected the time of row " +
                        std::to_string(c.rows - 1) + " of " + kTimeSeriesFileName + ", " +
-                       Seconds(series.time[c.rows - 1]));
+                       Seconds(last_time));
   } else {
-    // The statistics are running sums and maxima of channels: the rows kept give them exactly.
+    // The statistics are running sums and maxima of channels: the rows kept give them exactly,
+    // read in blocks (constant memory for any run length). The maxima and the cage speeds were
+    // taken as stored; the integral was kept unrounded and the file holds it rounded
+    // (RoundToStored is idempotent and monotone, so a rounded maximum compares exactly).
     RunChannels ids;
     const TimeSeriesSchema schema = RunOutputSchema(1, &ids);
-    auto values = [&](ChannelId id) -> const TimeSeriesChannelData* {
+    auto column = [&](ChannelId id) -> std::optional<size_t> {
       const std::string& name = schema.channel(id).name;
-      for (const TimeSeriesChannelData& ch : series.channels) {
-        if (ch.channel.name == name) return &ch;
+      for (size_t i = 0; i < series.channels().size(); ++i) {
+        if (series.channels()[i].name == name) return i;
       }
       problems.push_back(std::string(kTimeSeriesFileName) + " has no channel " + name);
-      return nullptr;
+      return std::nullopt;
     };
-    RunStatistics rows;
-    const TimeSeriesChannelData* pocket = values(ids.ball_cage_force);
-    const TimeSeriesChannelData* land = values(ids.cage_land_normal_force);
-    const TimeSeriesChannelData* cage = values(ids.cage_angular_velocity_x);
-    const TimeSeriesChannelData* slip = values(ids.load_slip_integral);
+    const auto pocket = column(ids.ball_cage_force);
+    const auto land = column(ids.cage_land_normal_force);
+    const auto cage = column(ids.cage_angular_velocity_x);
+    const auto slip = column(ids.load_slip_integral);
     if (pocket && land && cage && slip) {
-      const size_t n = static_cast<size_t>(c.rows);
-      const size_t peaks = pocket->channel.width() + land->channel.width();
+      const size_t peaks =
+          series.channels()[*pocket].width() + series.channels()[*land].width();
       if (c.interval_peaks.size() != peaks) {
         problems.push_back("interval_peaks has " + std::to_string(c.interval_peaks.size()) +
                            " entries, expected " + std::to_string(peaks) + " (a pocket's and a "
                            "land's per column of " + kTimeSeriesFileName + ")");
       }
-      for (size_t i = 0; i < n * pocket->channel.width(); ++i) {
-        rows.max_pocket_force = std::max(rows.max_pocket_force, std::fabs(pocket->values[i]));
+      RunStatistics rows;
+      constexpr std::int64_t kBlock = 4096;
+      for (std::int64_t first = 0; first < c.rows; first += kBlock) {
+        const TimeSeriesData block = series.Read(first, std::min(kBlock, c.rows - first));
+        for (double v : block.channels[*pocket].values) {
+          rows.max_pocket_force = std::max(rows.max_pocket_force, std::fabs(v));
+        }
+        for (double v : block.channels[*land].values) {
+          rows.max_land_force = std::max(rows.max_land_force, v);
+        }
+        for (double v : block.channels[*cage].values) rows.cage_speed_sum += v;
+        rows.load_slip_integral = block.channels[*slip].values.back();
       }
-      for (size_t i = 0; i < n * land->channel.width(); ++i) {
-        rows.max_land_force = std::max(rows.max_land_force, land->values[i]);
-      }
-      for (size_t i = 0; i < n; ++i) rows.cage_speed_sum += cage->values[i];
-      rows.load_slip_integral = slip->values[n - 1];
+      const int bits = series.significand_bits();
       auto same = [&](const char* field, double found, double expected) {
         if (found != expected) {
           problems.push_back(std::string("statistics.") + field + " = " + Shown(found) +
@@ -303,10 +316,13 @@ void CheckCheckpointFitsRun(const Checkpoint& c, const RunGrid& grid, const Time
                              std::to_string(c.rows - 1) + " of " + kTimeSeriesFileName);
         }
       };
-      same("max_pocket_force", c.statistics.max_pocket_force, rows.max_pocket_force);
-      same("max_land_force", c.statistics.max_land_force, rows.max_land_force);
+      same("max_pocket_force", RoundToStored(c.statistics.max_pocket_force, bits),
+           rows.max_pocket_force);
+      same("max_land_force", RoundToStored(c.statistics.max_land_force, bits),
+           rows.max_land_force);
       same("cage_speed_sum", c.statistics.cage_speed_sum, rows.cage_speed_sum);
-      same("load_slip_integral", c.statistics.load_slip_integral, rows.load_slip_integral);
+      same("load_slip_integral", RoundToStored(c.statistics.load_slip_integral, bits),
+           rows.load_slip_integral);
     }
   }
   if (!problems.empty()) ThrowProblems(path, problems);

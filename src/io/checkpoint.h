@@ -42,6 +42,7 @@ struct CheckpointOwner {
   std::string integrator;      // erk | bdf | ida
   double rtol{};               // [-]
   double output_interval{};    // [s] between output rows
+  int output_digits{16};       // significant digits of timeseries.h5 (--output-digits)
   std::string state_layout;    // DescribeStateLayout
   std::int64_t state_size{};   // entries of y (and of yp)
   std::int64_t workspace_size{};
@@ -99,7 +100,7 @@ struct RunGrid {
 // segment and not after end_time; the last row kept (`time`) within one output interval before
 // it; rows at most the rows of `series` (the run's timeseries.h5), whose row rows−1 is at `time`;
 // the statistics' maxima, sums and load-slip integral those of the rows kept.
-void CheckCheckpointFitsRun(const Checkpoint& c, const RunGrid& grid, const TimeSeriesData& series,
-                            const std::filesystem::path& path);
+void CheckCheckpointFitsRun(const Checkpoint& c, const RunGrid& grid,
+                            const TimeSeriesReader& series, const std::filesystem::path& path);
 
 }  // namespace rebdyn

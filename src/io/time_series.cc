@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -319,6 +320,12 @@ std::string TimeSeriesRow::FirstUnset() const {
 
 void TimeSeriesRow::Clear() { std::fill(set_.begin(), set_.end(), false); }
 
+void TimeSeriesRow::RoundValues(int significand_bits) {
+  if (significand_bits >= 52) return;
+  for (double& v : values_) v = RoundToStored(v, significand_bits);
+}
+
+
 // -----------------------------------------------------------------------------------------
 // TimeSeriesWriter
 
@@ -331,8 +338,11 @@ std::string TimeSeriesWriterOptions::IsValid() const {
   if (deflate_level < 0 || deflate_level > 9) {
     p += "deflate_level = " + std::to_string(deflate_level) + ": must be in [0, 9]\n";
   }
+  if (significand_bits < 1 || significand_bits > 52) {
+    p += "significand_bits = " + std::to_string(significand_bits) + ": must be in [1, 52]\n";
+  }
   for (const auto& [key, value] : file_attributes) {
-    if (key.empty() || key == "channels") {
+    if (key.empty() || key == "channels" || key == "significand_bits") {
       p += "file_attributes: key '" + key + "' is empty or reserved\n";
     }
   }
@@ -378,6 +388,7 @@ class TimeSeriesWriter::Impl {
                                   std::to_string(schema_.total_width()));
     }
     if (buffered_ == options_.chunk_rows) Flush();  // the last flush failed: retry first
+    row.RoundValues(options_.significand_bits);
     if (file_.get() >= 0) {
       time_.buffer[buffered_] = time;
       for (size_t c = 0; c < channels_.size(); ++c) {
@@ -472,18 +483,21 @@ class TimeSeriesWriter::Impl {
     for (const auto& [key, value] : options_.file_attributes) {
       WriteStringAttribute(file_.get(), key, value, Where("(root)"));
     }
-    time_ = CreateDataset(TimeSeriesChannel::Scalar("time", "s", "simulated time"));
+    WriteStringAttribute(file_.get(), "significand_bits",
+                         std::to_string(options_.significand_bits), Where("(root)"));
+    time_ = CreateDataset(TimeSeriesChannel::Scalar("time", "s", "simulated time"), H5T_IEEE_F64LE);
     // /time is the dimension scale of every channel's rows (HDF5 dimension scales: tools such as
     // h5py, HDFView and xarray then know the time of each row).
     CheckStatus(H5DSset_scale(time_.id.get(), "time"), "H5DSset_scale", Where("time"));
     for (const TimeSeriesChannel& c : schema_.channels()) {
-      channels_.push_back(CreateDataset(c));
+      channels_.push_back(
+          CreateDataset(c, options_.significand_bits <= 23 ? H5T_IEEE_F32LE : H5T_IEEE_F64LE));
       CheckStatus(H5DSattach_scale(channels_.back().id.get(), time_.id.get(), 0),
                   "H5DSattach_scale", Where(c.name));
     }
   }
 
-  Dataset CreateDataset(const TimeSeriesChannel& c) {
+  Dataset CreateDataset(const TimeSeriesChannel& c, hid_t file_type) {
     Dataset d;
     d.name = c.name;
     d.width = c.width();
@@ -503,11 +517,13 @@ class TimeSeriesWriter::Impl {
       CheckStatus(H5Pset_shuffle(dcpl.get()), "H5Pset_shuffle", what);
       CheckStatus(H5Pset_deflate(dcpl.get(), static_cast<unsigned>(options_.deflate_level)),
                   "H5Pset_deflate", what);
+      CheckStatus(H5Pset_chunk_opts(dcpl.get(), H5D_CHUNK_DONT_FILTER_PARTIAL_CHUNKS),
+                  "H5Pset_chunk_opts", what);
     }
     const Hdf5Handle lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose, "H5Pcreate", what);
     CheckStatus(H5Pset_create_intermediate_group(lcpl.get(), 1), "H5Pset_create_intermediate_group",
                 what);
-    d.id = Hdf5Handle(H5Dcreate2(file_.get(), c.name.c_str(), H5T_IEEE_F64LE, space.get(),
+    d.id = Hdf5Handle(H5Dcreate2(file_.get(), c.name.c_str(), file_type, space.get(),
                                  lcpl.get(), dcpl.get(), H5P_DEFAULT),
                       H5Dclose, "H5Dcreate2", what);
     WriteStringAttribute(d.id.get(), "units", c.unit, what);
@@ -659,9 +675,10 @@ herr_t CollectAttributeName(hid_t /*location*/, const char* name, const H5A_info
   }
 }
 
-// Reads the first `rows` rows of a dataset [rows] or [rows × width] into `values`.
-std::vector<double> ReadRows(hid_t dataset, std::int64_t rows, int* width,
-                             const std::string& what) {
+// Reads rows [first, first + count) of a dataset [rows] or [rows × width] into a vector; `rows`
+// is the file's row count (that of /time), which the dataset must have at least.
+std::vector<double> ReadRows(hid_t dataset, std::int64_t rows, std::int64_t first,
+                             std::int64_t count, int* width, const std::string& what) {
   const Hdf5Handle space(H5Dget_space(dataset), H5Sclose, "H5Dget_space", what);
   const int rank = H5Sget_simple_extent_ndims(space.get());
   if (rank != 1 && rank != 2) {
@@ -675,14 +692,14 @@ std::vector<double> ReadRows(hid_t dataset, std::int64_t rows, int* width,
                              std::to_string(rows) + " of /time");
   }
   *width = static_cast<int>(dims[1]);
-  std::vector<double> values(static_cast<size_t>(rows) * dims[1]);
-  if (rows == 0) return values;
-  const std::array<hsize_t, 2> start = {0, 0};
-  const std::array<hsize_t, 2> count = {static_cast<hsize_t>(rows), dims[1]};
-  CheckStatus(H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(),
-                                  nullptr),
+  std::vector<double> values(static_cast<size_t>(count) * dims[1]);
+  if (count == 0) return values;
+  const std::array<hsize_t, 2> start = {static_cast<hsize_t>(first), 0};
+  const std::array<hsize_t, 2> extent = {static_cast<hsize_t>(count), dims[1]};
+  CheckStatus(H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start.data(), nullptr,
+                                  extent.data(), nullptr),
               "H5Sselect_hyperslab", what);
-  const Hdf5Handle memory(H5Screate_simple(rank, count.data(), nullptr), H5Sclose,
+  const Hdf5Handle memory(H5Screate_simple(rank, extent.data(), nullptr), H5Sclose,
                           "H5Screate_simple", what);
   CheckStatus(
       H5Dread(dataset, H5T_NATIVE_DOUBLE, memory.get(), space.get(), H5P_DEFAULT, values.data()),
@@ -692,56 +709,111 @@ std::vector<double> ReadRows(hid_t dataset, std::int64_t rows, int* width,
 
 }  // namespace
 
-TimeSeriesData ReadTimeSeries(const fs::path& path) {
-  if (!fs::is_regular_file(path)) {
-    throw std::runtime_error(path.string() + ": no such file");
-  }
-  SilenceHdf5();
-  const std::string file = path.string();
-  const Hdf5Handle h(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "H5Fopen", file);
-  TimeSeriesData data;
-  std::vector<std::string> root_attributes;
-  hsize_t index = 0;
-  CheckStatus(H5Aiterate2(h.get(), H5_INDEX_NAME, H5_ITER_INC, &index, CollectAttributeName,
-                          &root_attributes),
-              "H5Aiterate2", file + ":/");
-  std::vector<std::string> names;
-  for (const std::string& a : root_attributes) {
-    if (a == "channels") {
-      names = ReadStrings(h.get(), a, file + ":/");
-    } else {
-      data.file_attributes[a] = ReadString(h.get(), a, file + ":/");
+class TimeSeriesReader::Impl {
+ public:
+  explicit Impl(const fs::path& path) : file_(path.string()) {
+    if (!fs::is_regular_file(path)) throw std::runtime_error(file_ + ": no such file");
+    SilenceHdf5();
+    h_ = Hdf5Handle(H5Fopen(file_.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "H5Fopen",
+                    file_);
+    std::vector<std::string> root_attributes;
+    hsize_t index = 0;
+    CheckStatus(H5Aiterate2(h_.get(), H5_INDEX_NAME, H5_ITER_INC, &index, CollectAttributeName,
+                            &root_attributes),
+                "H5Aiterate2", file_ + ":/");
+    std::vector<std::string> names;
+    for (const std::string& a : root_attributes) {
+      if (a == "channels") {
+        names = ReadStrings(h_.get(), a, file_ + ":/");
+      } else {
+        file_attributes_[a] = ReadString(h_.get(), a, file_ + ":/");
+      }
+    }
+    time_ = Hdf5Handle(H5Dopen2(h_.get(), "time", H5P_DEFAULT), H5Dclose, "H5Dopen2",
+                       file_ + ":/time");
+    {
+      const Hdf5Handle space(H5Dget_space(time_.get()), H5Sclose, "H5Dget_space",
+                             file_ + ":/time");
+      rows_ = H5Sget_simple_extent_npoints(space.get());
+      if (rows_ < 0) ThrowHdf5("H5Sget_simple_extent_npoints", file_ + ":/time");
+    }
+    for (const std::string& name : names) {
+      const std::string what = file_ + ":/" + name;
+      Hdf5Handle d(H5Dopen2(h_.get(), name.c_str(), H5P_DEFAULT), H5Dclose, "H5Dopen2", what);
+      TimeSeriesChannel c;
+      c.name = name;
+      c.unit = ReadString(d.get(), "units", what);
+      c.description = ReadString(d.get(), "description", what);
+      if (HasAttribute(d.get(), "columns", what)) c.columns = ReadStrings(d.get(), "columns", what);
+      channels_.push_back(std::move(c));
+      datasets_.push_back(std::move(d));
     }
   }
 
-  const Hdf5Handle time(H5Dopen2(h.get(), "time", H5P_DEFAULT), H5Dclose, "H5Dopen2",
-                        file + ":/time");
-  {
-    const Hdf5Handle space(H5Dget_space(time.get()), H5Sclose, "H5Dget_space", file + ":/time");
-    const hssize_t rows = H5Sget_simple_extent_npoints(space.get());
-    if (rows < 0) ThrowHdf5("H5Sget_simple_extent_npoints", file + ":/time");
+  TimeSeriesData Read(std::int64_t first, std::int64_t count) const {
+    SilenceHdf5();
+    first = std::clamp<std::int64_t>(first, 0, rows_);
+    count = std::clamp<std::int64_t>(count, 0, rows_ - first);
+    TimeSeriesData data;
+    data.file_attributes = file_attributes_;
     int width = 0;
-    data.time = ReadRows(time.get(), rows, &width, file + ":/time");
-  }
-  for (const std::string& name : names) {
-    const std::string what = file + ":/" + name;
-    const Hdf5Handle d(H5Dopen2(h.get(), name.c_str(), H5P_DEFAULT), H5Dclose, "H5Dopen2", what);
-    TimeSeriesChannelData c;
-    c.channel.name = name;
-    c.channel.unit = ReadString(d.get(), "units", what);
-    c.channel.description = ReadString(d.get(), "description", what);
-    if (HasAttribute(d.get(), "columns", what)) {
-      c.channel.columns = ReadStrings(d.get(), "columns", what);
+    data.time = ReadRows(time_.get(), rows_, first, count, &width, file_ + ":/time");
+    for (size_t i = 0; i < channels_.size(); ++i) {
+      const std::string what = file_ + ":/" + channels_[i].name;
+      TimeSeriesChannelData c{channels_[i], {}};
+      c.values = ReadRows(datasets_[i].get(), rows_, first, count, &width, what);
+      if (width != c.channel.width()) {
+        throw std::runtime_error(what + ": " + std::to_string(width) + " columns but " +
+                                 std::to_string(c.channel.width()) + " column labels");
+      }
+      data.channels.push_back(std::move(c));
     }
-    int width = 0;
-    c.values = ReadRows(d.get(), data.rows(), &width, what);
-    if (width != c.channel.width()) {
-      throw std::runtime_error(what + ": " + std::to_string(width) + " columns but " +
-                               std::to_string(c.channel.width()) + " column labels");
-    }
-    data.channels.push_back(std::move(c));
+    return data;
   }
-  return data;
+
+  std::int64_t rows() const { return rows_; }
+  const std::map<std::string, std::string>& file_attributes() const { return file_attributes_; }
+  const std::vector<TimeSeriesChannel>& channels() const { return channels_; }
+
+ private:
+  std::string file_;
+  Hdf5Handle h_;
+  Hdf5Handle time_;
+  std::vector<Hdf5Handle> datasets_;  // [channels_]
+  std::vector<TimeSeriesChannel> channels_;
+  std::map<std::string, std::string> file_attributes_;
+  std::int64_t rows_ = 0;
+};
+
+TimeSeriesReader::TimeSeriesReader(const fs::path& path) : impl_(std::make_unique<Impl>(path)) {}
+TimeSeriesReader::~TimeSeriesReader() = default;
+TimeSeriesReader::TimeSeriesReader(TimeSeriesReader&&) noexcept = default;
+TimeSeriesReader& TimeSeriesReader::operator=(TimeSeriesReader&&) noexcept = default;
+std::int64_t TimeSeriesReader::rows() const { return impl_->rows(); }
+const std::map<std::string, std::string>& TimeSeriesReader::file_attributes() const {
+  return impl_->file_attributes();
+}
+const std::vector<TimeSeriesChannel>& TimeSeriesReader::channels() const {
+  return impl_->channels();
+}
+TimeSeriesData TimeSeriesReader::Read(std::int64_t first, std::int64_t count) const {
+  return impl_->Read(first, count);
+}
+int TimeSeriesReader::significand_bits() const {
+  const auto it = impl_->file_attributes().find("significand_bits");
+  if (it == impl_->file_attributes().end()) return 52;  // files written before the attribute
+  int bits = 0;
+  const auto [end, ec] = std::from_chars(it->second.data(), it->second.data() + it->second.size(), bits);
+  if (ec != std::errc() || end != it->second.data() + it->second.size() || bits < 1 || bits > 52) {
+    throw std::runtime_error("time series: root attribute significand_bits = '" + it->second +
+                             "': expected an integer in [1, 52]");
+  }
+  return bits;
+}
+
+TimeSeriesData ReadTimeSeries(const fs::path& path) {
+  const TimeSeriesReader reader(path);
+  return reader.Read(0, reader.rows());
 }
 
 // -----------------------------------------------------------------------------------------

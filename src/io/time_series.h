@@ -2,7 +2,8 @@
 // streaming writer to HDF5 (and optionally CSV), and a reader for tests, checkpoint and
 // compare tooling.
 //
-// File layout (DIR/timeseries.h5), one extendible, chunked float64 dataset per channel:
+// File layout (DIR/timeseries.h5), one extendible, chunked dataset per channel (float64, or
+// float32 with the values rounded to fewer significand bits: TimeSeriesWriterOptions):
 //   /time                          [rows]            attribute units = "s"
 //   /<group>/<quantity>            [rows]            a scalar channel
 //   /<group>/<quantity>            [rows × columns]  a channel with labelled columns
@@ -33,6 +34,8 @@
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "src/base/stored_rounding.h"
 
 namespace rebdyn {
 
@@ -99,6 +102,8 @@ class TimeSeriesRow {
   std::string FirstUnset() const;
   // Marks every channel unset (values are kept).
   void Clear();
+  // Rounds every value to what a file with that many significand bits stores (RoundToStored).
+  void RoundValues(int significand_bits);
   std::span<const double> values() const { return values_; }
 
  private:
@@ -114,12 +119,16 @@ struct TimeSeriesWriterOptions {
   // files flushed (so also the most rows lost if the process is killed).
   int chunk_rows = 256;
   // 0: no compression; 1..9: byte shuffle + gzip of that level (HDF5 "shuffle" and "deflate"
-  // filters; lossless, any HDF5 reader decodes them). Runs write uncompressed: a compressed
-  // chunk that is rewritten (the partial chunk flushed at a checkpoint) moves in the file, and a
-  // disk that fills during that write leaves it unreadable (inflate() fails on resume), where an
-  // uncompressed chunk is rewritten in place; and on a run's rows (engine case, 40 revolutions)
-  // shuffle + deflate 4 saves only 20 % (2.13 → 1.70 MB; level 9: 1.70 MB).
+  // filters; lossless, any HDF5 reader decodes them). The partial last chunk that a Flush()
+  // writes (at a checkpoint) is stored unfiltered (H5D_CHUNK_DONT_FILTER_PARTIAL_CHUNKS), so
+  // that rewriting it at the next flush is in place: a compressed chunk that is rewritten moves
+  // in the file, and a disk that fills during that write left it unreadable. On a run's rows
+  // of float64 values, shuffle + deflate saves only 20 %; with significand_bits 14, 78 %.
   int deflate_level = 0;
+  // Significand bits kept per value of every channel (/time is always float64): 52 keeps every
+  // double; 1..23 store float32, rounded to that many bits (RoundToStored), so that the zero
+  // low bits compress. The file's root attribute `significand_bits` records it.
+  int significand_bits = 52;
   std::map<std::string, std::string> file_attributes;  // root-group string attributes
 
   // Empty if valid, else one line per bad field.
@@ -189,9 +198,31 @@ struct TimeSeriesData {
   const TimeSeriesChannelData& Channel(std::string_view name) const;
 };
 
-// Reads a file written by TimeSeriesWriter (also a partial one left by a failed run: rows
-// are those of the `time` dataset). Throws std::runtime_error naming the file, the HDF5
-// function and HDF5's reason on failure.
+// A file written by TimeSeriesWriter (also a partial one left by a failed run: rows are those
+// of the `time` dataset), open for reading blocks of rows, so that a long run is read in
+// constant memory. Throws std::runtime_error naming the file, the HDF5 function and HDF5's
+// reason on failure.
+class TimeSeriesReader {
+ public:
+  explicit TimeSeriesReader(const std::filesystem::path& path);
+  ~TimeSeriesReader();
+  TimeSeriesReader(TimeSeriesReader&&) noexcept;
+  TimeSeriesReader& operator=(TimeSeriesReader&&) noexcept;
+
+  std::int64_t rows() const;
+  const std::map<std::string, std::string>& file_attributes() const;
+  const std::vector<TimeSeriesChannel>& channels() const;  // in schema order
+  // The root attribute significand_bits (52 if absent: files written before it).
+  int significand_bits() const;
+  // Rows [first, first + count) of every channel, clipped to the file's rows.
+  TimeSeriesData Read(std::int64_t first, std::int64_t count) const;
+
+ private:
+  class Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Every row of a file (TimeSeriesReader::Read of all rows).
 TimeSeriesData ReadTimeSeries(const std::filesystem::path& path);
 
 // The standard channels of a dynamic run: one per curve family of the seed's Figs. 6–14

@@ -101,7 +101,10 @@ TEST(RunCommand, SteadyStateStatisticsAreThoseOfTheTimeSeries) {
   for (std::int64_t i = 1; i < d.rows(); ++i) {
     double sum = 0;
     for (int k = 0; k < 4; ++k) sum += power.at(i, k);
-    EXPECT_NEAR(sum, total.at(i), 1e-9 * total.at(i)) << i;
+    // Each value is stored with 14 significand bits (--output-digits 4): relative error
+    // <= 2^-15 + 2^-24 per value, so the stored sum and total differ by at most twice that.
+    EXPECT_NEAR(sum, total.at(i), 2 * (std::ldexp(1.0, -15) + std::ldexp(1.0, -24)) * total.at(i))
+        << i;
     if (d.time[i] <= t_settle * (1 + 1e-9)) continue;
     const double dt = d.time[i] - d.time[i - 1];
     duration += dt;
@@ -187,9 +190,32 @@ TEST(RunCommand, RunsRecordWhereTheyComeFrom) {
   const hid_t load = H5Dopen2(f, "ball/inner_load", H5P_DEFAULT);
   EXPECT_GT(H5DSis_scale(time), 0);
   EXPECT_GT(H5DSis_attached(load, time, 0), 0);
+  // Default storage (--output-digits 4): float32 rounded to 14 significand bits, shuffled and
+  // deflated, the partial last chunk unfiltered; /time float64.
+  EXPECT_EQ(d.file_attributes.at("significand_bits"), "14");
+  EXPECT_EQ(p.at("solver_options").at("output_digits"), 4);
   const hid_t dcpl = H5Dget_create_plist(load);
-  EXPECT_EQ(H5Pget_nfilters(dcpl), 0);
+  ASSERT_EQ(H5Pget_nfilters(dcpl), 2);
+  auto filter = [dcpl](unsigned index) {
+    unsigned flags = 0, config = 0, level = 0;
+    size_t elements = 1;  // in: room for one parameter (deflate's level); out: its count
+    return H5Pget_filter2(dcpl, index, &flags, &elements, &level, 0, nullptr, &config);
+  };
+  EXPECT_EQ(filter(0), H5Z_FILTER_SHUFFLE);
+  EXPECT_EQ(filter(1), H5Z_FILTER_DEFLATE);
+  unsigned chunk_options = 0;
+  EXPECT_GE(H5Pget_chunk_opts(dcpl, &chunk_options), 0);
+  EXPECT_EQ(chunk_options, H5D_CHUNK_DONT_FILTER_PARTIAL_CHUNKS);
   H5Pclose(dcpl);
+  const hid_t load_type = H5Dget_type(load), time_type = H5Dget_type(time);
+  EXPECT_EQ(H5Tget_size(load_type), 4u);
+  EXPECT_EQ(H5Tget_size(time_type), 8u);
+  H5Tclose(load_type);
+  H5Tclose(time_type);
+  for (std::int64_t i = 0; i < d.rows(); ++i) {
+    const double v = d.Channel("ball/inner_load").at(i, 0);
+    EXPECT_EQ(rebdyn::RoundToStored(v, 14), v) << i;
+  }
   H5Dclose(load);
   H5Dclose(time);
   H5Fclose(f);

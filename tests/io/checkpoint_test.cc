@@ -45,6 +45,31 @@ TimeSeriesData Rows() {
   return d;
 }
 
+// `d` written to `path` with `significand_bits`, open for reading (what CheckCheckpointFitsRun
+// reads on resume).
+TimeSeriesReader Written(const TimeSeriesData& d, const fs::path& path, int significand_bits = 52) {
+  TimeSeriesSchema schema;
+  for (const TimeSeriesChannelData& c : d.channels) schema.Add(c.channel);
+  {
+    TimeSeriesWriterOptions o;
+    o.hdf5_path = path;
+    o.significand_bits = significand_bits;
+    o.deflate_level = significand_bits < 52 ? 4 : 0;
+    TimeSeriesWriter w(schema, o);
+    TimeSeriesRow row = w.MakeRow();
+    for (std::int64_t r = 0; r < d.rows(); ++r) {
+      for (size_t i = 0; i < d.channels.size(); ++i) {
+        const int width = d.channels[i].channel.width();
+        row.Set(ChannelId{static_cast<int>(i)},
+                std::span<const double>(d.channels[i].values.data() + r * width, width));
+      }
+      w.Append(d.time[static_cast<size_t>(r)], row);
+    }
+    w.Close();
+  }
+  return TimeSeriesReader(path);
+}
+
 // The checkpoint a run writes at boundary 1 (t = 1e-4 s) of those rows: rows 0..10 kept.
 Checkpoint AtBoundaryOne() {
   Checkpoint c;
@@ -54,6 +79,7 @@ Checkpoint AtBoundaryOne() {
              "erk",
              1e-6,
              1e-5,
+             16,
              "2 balls x 5, cage 13, inner ring 0",
              23,
              4};
@@ -107,9 +133,39 @@ TEST(Checkpoint, RoundTripIsExactAndTheWriteLeavesNoTemporaryFile) {
   EXPECT_EQ(r.statistics.previous_load_slip, c.statistics.previous_load_slip);
   EXPECT_EQ(r.integrator_stats.steps, 1234);
   EXPECT_EQ(r.integrator_stats.last_step, 3e-3);
-  EXPECT_EQ(json::parse(ReadText(path)).at("schema"), "rebdyn-checkpoint-5");
+  EXPECT_EQ(json::parse(ReadText(path)).at("schema"), "rebdyn-checkpoint-6");
   EXPECT_EQ(std::distance(fs::directory_iterator(path.parent_path()), fs::directory_iterator()), 1);
-  EXPECT_EQ(ErrorOf([&] { CheckCheckpointFitsRun(r, kGrid, Rows(), path); }), "");
+  EXPECT_EQ(ErrorOf([&] {
+              CheckCheckpointFitsRun(r, kGrid, Written(Rows(), TestDir() / "rows.h5"), path);
+            }),
+            "");
+}
+
+// Rows stored with 14 significand bits: the maxima and the integral kept unrounded in the
+// checkpoint are those of the rows once rounded; the cage speeds are summed as stored. A
+// checkpoint summed from unrounded speeds does not fit.
+TEST(Checkpoint, FitsRowsStoredWithFewerBitsAndNamesASumThatDoesNot) {
+  Checkpoint c = AtBoundaryOne();
+  TimeSeriesData d = Rows();
+  for (int r = 0; r < 15; ++r) d.channels[2].values[r] = 900.0 + 0.07 * r;  // not exact in 14 bits
+  for (double& v : d.channels[1].values) v *= 1.01;
+  c.statistics.max_land_force *= 1.01;
+  c.statistics.cage_speed_sum = 0.0;
+  for (int r = 0; r <= 10; ++r) c.statistics.cage_speed_sum += 900.0 + 0.07 * r;
+  const TimeSeriesReader rows = Written(d, TestDir() / "rows14.h5", 14);
+  EXPECT_NE(ErrorOf([&] { CheckCheckpointFitsRun(c, kGrid, rows, "cp.json"); })
+                .find("statistics.cage_speed_sum = "),
+            std::string::npos);
+  c.statistics.cage_speed_sum = 0.0;
+  for (int r = 0; r <= 10; ++r) c.statistics.cage_speed_sum += RoundToStored(900.0 + 0.07 * r, 14);
+  EXPECT_EQ(ErrorOf([&] { CheckCheckpointFitsRun(c, kGrid, rows, "cp.json"); }), "");
+  EXPECT_NE(RoundToStored(c.statistics.max_land_force, 14), c.statistics.max_land_force);
+  c.statistics.max_land_force = RoundToStored(c.statistics.max_land_force, 14);  // as a run keeps it
+  EXPECT_EQ(ErrorOf([&] { CheckCheckpointFitsRun(c, kGrid, rows, "cp.json"); }), "");
+  c.statistics.max_land_force *= 1.0 + 1e-3;
+  EXPECT_NE(ErrorOf([&] { CheckCheckpointFitsRun(c, kGrid, rows, "cp.json"); })
+                .find("statistics.max_land_force = "),
+            std::string::npos);
 }
 
 // A checkpoint damaged in the file: each edit of its JSON and what the message must name.
@@ -137,10 +193,10 @@ INSTANTIATE_TEST_SUITE_P(
     EveryKind, DamagedCheckpoint,
     testing::Values(
         FileEdit{"OlderSchema", [](json& j) { j["schema"] = "rebdyn-checkpoint-2"; },
-                 "schema = \"rebdyn-checkpoint-2\", expected \"rebdyn-checkpoint-5\": written by "
+                 "schema = \"rebdyn-checkpoint-2\", expected \"rebdyn-checkpoint-6\": written by "
                  "another rebdyn version"},
         FileEdit{"NoSchema", [](json& j) { j.erase("schema"); },
-                 "schema: missing, expected \"rebdyn-checkpoint-5\""},
+                 "schema: missing, expected \"rebdyn-checkpoint-6\""},
         FileEdit{"MissingKey", [](json& j) { j.erase("rtol"); }, "rtol: missing"},
         FileEdit{"MissingStatistic", [](json& j) { j["statistics"].erase("max_land_force"); },
                  "statistics.max_land_force: missing"},
@@ -232,7 +288,8 @@ TEST_P(CheckpointAgainstTheRun, IsRefusedNamingTheCounter) {
   Checkpoint c = AtBoundaryOne();
   TimeSeriesData rows = Rows();
   GetParam().edit(c, rows);
-  const std::string error = ErrorOf([&] { CheckCheckpointFitsRun(c, kGrid, rows, "cp.json"); });
+  const TimeSeriesReader reader = Written(rows, TestDir() / "rows.h5");
+  const std::string error = ErrorOf([&] { CheckCheckpointFitsRun(c, kGrid, reader, "cp.json"); });
   EXPECT_NE(error.find(std::string("cp.json: ") + GetParam().message), std::string::npos) << error;
 }
 
