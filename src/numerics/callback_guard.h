@@ -43,15 +43,20 @@ int GuardedCallback(std::string* last_error, const char* what, const Body& body)
   }
 }
 
-// 0 if every v[i] is finite, else recoverable with "<what> not finite" in *last_error.
+// 0 if every v[i] is finite, else recoverable with "<what> not finite (k of n entries, the
+// first i)" in *last_error (the state layout names entry i).
 inline int RequireFiniteValues(const double* v, long n, const char* what, std::string* last_error) {
+  long bad = 0, first = -1;
   for (long i = 0; i < n; ++i) {
     if (!std::isfinite(v[i])) {
-      *last_error = std::string(what) + " not finite";
-      return kCallbackRecoverable;
+      ++bad;
+      if (first < 0) first = i;
     }
   }
-  return 0;
+  if (bad == 0) return 0;
+  *last_error = std::string(what) + " not finite (" + std::to_string(bad) + " of " +
+                std::to_string(n) + " entries, the first " + std::to_string(first) + ")";
+  return kCallbackRecoverable;
 }
 
 }  // namespace rebdyn

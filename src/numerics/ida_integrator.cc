@@ -77,10 +77,11 @@ class IdaIntegrator::Impl {
   }
   IntegratorStats Counters() const;
 
-  // After IDA_CONV_FAIL with y, y' at the last step's *t: the system's jump to another branch of
+  // After IDA_CONV_FAIL, IDA_ERR_FAIL or IDA_REP_RES_ERR (`failure`, named in the note) with y, y'
+  // at the last step's *t: the system's jump to another branch of
   // its algebraic equations, and a restart there. False if the system finds none, or if IDA
   // failed again before its first step after the previous restart.
-  bool Rejoin(double* t, double t_out) {
+  bool Rejoin(double* t, double t_out, int failure) {
     long steps = 0;
     IDAGetNumSteps(mem, &steps);
     if (steps == 0 && before_restarts.restarts > 0) return false;
@@ -97,7 +98,9 @@ class IdaIntegrator::Impl {
     if (flag < 0) Fail("IDACalcIC after a restart", flag, t_new);
     CheckSundials(IDAGetConsistentIC(mem, y.get(), yp.get()), "IDAGetConsistentIC",
                   IDAGetReturnFlagName);
-    notes.push_back(note);
+    char* name = IDAGetReturnFlagName(failure);
+    notes.push_back(note + " (" + (name ? name : "?") + ")");
+    std::free(name);
     *t = t_new;
     return true;
   }
@@ -180,7 +183,13 @@ void IdaIntegrator::Advance(double t_out, IntegratorState* state) {
       continue;
     }
     // On failure IDASolve leaves y, y' and t at its last successful step.
-    if (flag != IDA_CONV_FAIL || !d.Rejoin(&t, t_out)) d.Fail("IDASolve", flag, t);
+    // A corrector that fails (a fold of an algebraic root), and steps that collapse until the
+    // error test fails or y' = (y - y_pred) cj overflows (h fell to 1e-308 after a collision,
+    // engine case at revolution 1820): the system rejoins its algebraic roots and IDA restarts
+    // from the last good step (docs/physics.md §11.5).
+    const bool restartable =
+        flag == IDA_CONV_FAIL || flag == IDA_ERR_FAIL || flag == IDA_REP_RES_ERR;
+    if (!restartable || !d.Rejoin(&t, t_out, flag)) d.Fail("IDASolve", flag, t);
     CheckSundials(IDASetStopTime(d.mem, t_out), "IDASetStopTime", IDAGetReturnFlagName);
   }
   d.Get(t, state);

@@ -162,7 +162,7 @@ TEST(Ida, FoldOfTheAlgebraicRootRestartsOnTheOtherBranch) {
   EXPECT_NEAR(s.yp(0), 1.0, 1e-12);
   const IntegratorStats st = ida->Stats();
   EXPECT_EQ(st.restarts, 1);
-  EXPECT_EQ(ida->TakeNotes(), std::vector<std::string>{"jumped"});
+  EXPECT_EQ(ida->TakeNotes(), std::vector<std::string>{"jumped (IDA_CONV_FAIL)"});
   EXPECT_TRUE(ida->TakeNotes().empty());
   // The counters span the restart (IDAReInit zeroes IDA's own).
   EXPECT_GT(st.steps, steps_before_fold);
