@@ -65,6 +65,19 @@ void CheckStatus(herr_t status, std::string_view call, std::string_view what) {
   if (status < 0) ThrowHdf5(call, what);
 }
 
+// Dataset access without HDF5's chunk cache. Rows are written and read in whole chunks or
+// blocks of them, so the cache saves nothing, and its default 1 MB per dataset filled with
+// written chunks: 38 MB over a 10 000-revolution run of the engine case.
+hid_t UncachedDatasetAccess(std::string_view what) {
+  const hid_t dapl = H5Pcreate(H5P_DATASET_ACCESS);
+  if (dapl < 0) ThrowHdf5("H5Pcreate", what);
+  if (H5Pset_chunk_cache(dapl, H5D_CHUNK_CACHE_NSLOTS_DEFAULT, 0, H5D_CHUNK_CACHE_W0_DEFAULT) < 0) {
+    H5Pclose(dapl);
+    ThrowHdf5("H5Pset_chunk_cache", what);
+  }
+  return dapl;
+}
+
 // An owned HDF5 identifier, closed with the function that matches its kind.
 class Hdf5Handle {
  public:
@@ -410,6 +423,9 @@ class TimeSeriesWriter::Impl {
     WriteBuffered();
     if (file_.get() >= 0) {
       CheckStatus(H5Fflush(file_.get(), H5F_SCOPE_LOCAL), "H5Fflush", Where());
+      // HDF5 keeps freed blocks on free lists, one per block size; compressed chunks of every
+      // size made them grow with the run. Releasing them at each flush keeps memory flat.
+      CheckStatus(H5garbage_collect(), "H5garbage_collect", Where());
     }
     if (csv_.is_open()) {
       csv_.flush();
@@ -521,10 +537,11 @@ class TimeSeriesWriter::Impl {
                   "H5Pset_chunk_opts", what);
     }
     const Hdf5Handle lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose, "H5Pcreate", what);
+    const Hdf5Handle dapl(UncachedDatasetAccess(what), H5Pclose, "H5Pcreate", what);
     CheckStatus(H5Pset_create_intermediate_group(lcpl.get(), 1), "H5Pset_create_intermediate_group",
                 what);
     d.id = Hdf5Handle(H5Dcreate2(file_.get(), c.name.c_str(), file_type, space.get(),
-                                 lcpl.get(), dcpl.get(), H5P_DEFAULT),
+                                 lcpl.get(), dcpl.get(), dapl.get()),
                       H5Dclose, "H5Dcreate2", what);
     WriteStringAttribute(d.id.get(), "units", c.unit, what);
     WriteStringAttribute(d.id.get(), "description", c.description, what);
@@ -729,7 +746,8 @@ class TimeSeriesReader::Impl {
         file_attributes_[a] = ReadString(h_.get(), a, file_ + ":/");
       }
     }
-    time_ = Hdf5Handle(H5Dopen2(h_.get(), "time", H5P_DEFAULT), H5Dclose, "H5Dopen2",
+    const Hdf5Handle dapl(UncachedDatasetAccess(file_), H5Pclose, "H5Pcreate", file_);
+    time_ = Hdf5Handle(H5Dopen2(h_.get(), "time", dapl.get()), H5Dclose, "H5Dopen2",
                        file_ + ":/time");
     {
       const Hdf5Handle space(H5Dget_space(time_.get()), H5Sclose, "H5Dget_space",
@@ -739,7 +757,7 @@ class TimeSeriesReader::Impl {
     }
     for (const std::string& name : names) {
       const std::string what = file_ + ":/" + name;
-      Hdf5Handle d(H5Dopen2(h_.get(), name.c_str(), H5P_DEFAULT), H5Dclose, "H5Dopen2", what);
+      Hdf5Handle d(H5Dopen2(h_.get(), name.c_str(), dapl.get()), H5Dclose, "H5Dopen2", what);
       TimeSeriesChannel c;
       c.name = name;
       c.unit = ReadString(d.get(), "units", what);
