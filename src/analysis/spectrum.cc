@@ -225,7 +225,7 @@ KinematicFrequencies BearingKinematicFrequencies(const BearingKinematics& k) {
   const double fo = k.outer_speed / kTwoPi;
   KinematicFrequencies f;
   f.shaft = std::fabs(fi - fo);
-  f.cage_signed = fo + (fi - fo) * (1.0 - g * std::cos(ai)) / (1.0 + std::cos(ai - ao));
+  f.cage_signed = EpicyclicCageRate(g, ai, ao, fi, fo);
   f.cage = std::fabs(f.cage_signed);
   f.ball_pass_outer = k.ball_count * std::fabs(f.cage_signed - fo);
   f.ball_pass_inner = k.ball_count * std::fabs(fi - f.cage_signed);

@@ -51,6 +51,7 @@
 // (tests/analysis/spectrum_test.cc; the solution has the displaced ring's exact contacts).
 #pragma once
 
+#include <cmath>
 #include <complex>
 #include <span>
 #include <string>
@@ -142,6 +143,17 @@ struct KinematicFrequencies {
 // Throws std::invalid_argument naming the field (diameters > 0, D < d_m, Z ≥ 1, angles in
 // [0, 90°)).
 KinematicFrequencies BearingKinematicFrequencies(const BearingKinematics& k);
+
+// The cage's epicyclic (outer-race control) rate of the equations above, for any scalar T
+// (a Jet differentiates it in the contact angles), in the unit of the ring rates ω_i, ω_o:
+//   ω_c = ω_o + (ω_i − ω_o) (1 − γ' cos α_i)/(1 + cos(α_i − α_o)),  γ' = D/d_m.
+template <typename T>
+T EpicyclicCageRate(double diameter_ratio, const T& inner_contact_angle,
+                    const T& outer_contact_angle, double inner_rate, double outer_rate) {
+  using std::cos;
+  return outer_rate + (inner_rate - outer_rate) * (1.0 - diameter_ratio * cos(inner_contact_angle)) /
+                          (1.0 + cos(inner_contact_angle - outer_contact_angle));
+}
 
 // A named frequency a peak can be labelled with, e.g. {"BPFO", 2638.1}.
 struct FrequencyLabel {

@@ -14,6 +14,7 @@
 
 #include "src/base/errors.h"
 #include "src/calibration/traction_residuals.h"
+#include "src/lubrication/traction_parameters.h"
 
 namespace rebdyn {
 namespace {
@@ -1158,6 +1159,31 @@ Lubricant FittedLubricant(const CalibrationSetup& setup, const ModelContext& con
                               .pressure_index = fit.parameters[4].value,
                               .temperature_index = context.roelands_temperature_index};
       break;
+  }
+  // The covariance of x by the delta method in the file's parameters θ(x): C_θ = D C_x D,
+  // D = diag(dθ_i/dx_i); the file's keys are the model's first parameters in fit order.
+  lub.traction_covariance.reset();
+  lub.source_file.clear();
+  const std::vector<ParameterSpec>& specs = Specs(model);
+  const std::vector<TractionParameterInfo>& keys = TractionParameterTable(lub.traction_model);
+  const auto k = static_cast<Eigen::Index>(specs.size());
+  if (fit.covariance.rows() == k && k <= static_cast<Eigen::Index>(keys.size())) {
+    TractionCovariance c;
+    Eigen::VectorXd d(k);
+    for (Eigen::Index i = 0; i < k; ++i) {
+      c.parameters.emplace_back(keys[i].key);
+      d(i) = ValueDerivative(specs[i], x[i]);
+    }
+    c.matrix = d.asDiagonal() * fit.covariance * d.asDiagonal();
+    c.matrix = 0.5 * (c.matrix + c.matrix.transpose()).eval();
+    std::ostringstream source;
+    source << "rebdyn calibrate --model " << CalibrationModelName(model) << ": s^2 (J'J)^-1 of "
+           << fit.statistics.points << " points (delta method from the fitted coordinates), rank "
+           << fit.identifiability.rank << " of " << k
+           << (fit.identifiability.rank < k ? " (pseudo-inverse over the determined directions)"
+                                            : "");
+    c.source = source.str();
+    lub.traction_covariance = std::move(c);
   }
   return lub;
 }

@@ -6,7 +6,9 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <map>
+#include <sstream>
 
+#include "src/app/calibrate_bearing_command.h"
 #include "src/app/calibrate_command.h"
 #include "src/app/check_command.h"
 #include "src/app/compare_command.h"
@@ -137,6 +139,9 @@ int RunCommandLine(int argc, char** argv) {
       ->add_option("--speeds", qs.hypothesis,
                    "ball and cage speeds: traction balance (default) or outer/inner race control")
       ->transform(CLI::CheckedTransformer(hypotheses, CLI::ignore_case));
+  quasistatic->add_flag("--traction-uncertainty", qs.traction_uncertainty,
+                        "propagate the lubricant file's traction.covariance to cage speed, skid, "
+                        "power loss and ball spin/roll (value ± 1 sigma, linearised exactly)");
 
   StiffnessCommandOptions stiff;
   CLI::App* stiffness = app.add_subcommand(
@@ -224,6 +229,50 @@ int RunCommandLine(int argc, char** argv) {
       app.add_subcommand("calibrate", "fit traction models to measured traction curves");
   AddCalibrateOptions(calibrate, &cal);
 
+  CalibrateBearingOptions bearing;
+  CLI::App* calibrate_bearing = app.add_subcommand(
+      "calibrate-bearing",
+      "fit lubricant traction parameters to bearing measurements (cage speed, torque or power "
+      "loss over speeds and loads) by the quasi-static traction balance");
+  calibrate_bearing
+      ->add_option("MEAS", bearing.measurements_path,
+                   "measurement CSV (header: inner_speed_rpm, axial_load_N, radial_load_N, "
+                   "cage_speed_rpm, cage_speed_sigma_rpm[, outer_speed_rpm, torque_Nm, "
+                   "torque_sigma_Nm, power_loss_W, power_loss_sigma_W]); with --synthetic the "
+                   "file written")
+      ->required();
+  calibrate_bearing->add_option("--case", bearing.case_path, "case file (YAML)")->required();
+  calibrate_bearing->add_option("--params", bearing.parameters,
+                                "traction parameters to fit: keys of the lubricant's traction "
+                                "section (e.g. viscosity temperature_coefficient)");
+  calibrate_bearing->add_option("--start", bearing.start,
+                                "start values, one per --params, in their units (default: the "
+                                "case lubricant's)");
+  calibrate_bearing->add_option("--out", bearing.out_path,
+                                "write the fitted lubricant file (with traction.covariance)");
+  calibrate_bearing->add_option("--json", bearing.json_path, "write the fit as JSON");
+  calibrate_bearing->add_option("--max-iterations", bearing.max_iterations, "Ceres iterations")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  calibrate_bearing->add_flag("--synthetic", bearing.synthetic,
+                              "write SYNTHETIC measurements of the case's own lubricant to MEAS "
+                              "(labelled so) instead of fitting");
+  calibrate_bearing->add_option("--speeds", bearing.speeds_rpm, "--synthetic: inner-ring speeds [rpm]")
+      ->delimiter(',');
+  calibrate_bearing->add_option("--axial-loads", bearing.axial_loads, "--synthetic: axial loads [N]")
+      ->delimiter(',');
+  calibrate_bearing->add_option("--radial-loads", bearing.radial_loads,
+                                "--synthetic: radial loads [N]")
+      ->delimiter(',');
+  calibrate_bearing->add_option("--sigma-cage-rpm", bearing.sigma_cage_rpm,
+                                "--synthetic: noise sigma of the cage speed [rpm]");
+  calibrate_bearing->add_option("--sigma-power-w", bearing.sigma_power_w,
+                                "--synthetic: noise sigma of the power loss [W] (0: no column)");
+  calibrate_bearing->add_option("--sigma-torque-nm", bearing.sigma_torque_nm,
+                                "--synthetic: noise sigma of the torque [N m] (0: no column)");
+  calibrate_bearing->add_option("--seed", bearing.seed, "--synthetic: seed of the noise")
+      ->capture_default_str();
+
   std::string plot_dir;
   CLI::App* plot = app.add_subcommand(
       "plot", "PNG figures (seed Figs. 6–14) from a run, or maps of a sweep's table");
@@ -309,6 +358,12 @@ int RunCommandLine(int argc, char** argv) {
     if (*spectrum) return RunSpectrumCommand(spec, std::cout, std::cerr);
     if (*compare) return RunCompareCommand(cmp, std::cout, std::cerr);
     if (*calibrate) return RunCalibrateCommand(cal);
+    if (*calibrate_bearing) {
+      std::ostringstream command;
+      for (int i = 0; i < argc; ++i) command << (i > 0 ? " " : "") << argv[i];
+      bearing.command_line = command.str();
+      return RunCalibrateBearingCommand(bearing, std::cout, std::cerr);
+    }
     if (*sweep) return RunSweepCommand(sweep_opts);
   } catch (const InputError& e) {
     for (const auto& p : e.problems()) std::cerr << "error: " << p << "\n";

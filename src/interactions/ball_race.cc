@@ -1,5 +1,7 @@
 #include "src/interactions/ball_race.h"
 
+#include <ceres/jet.h>
+
 #include <Eigen/Eigenvalues>
 #include <numbers>
 #include <stdexcept>
@@ -221,6 +223,33 @@ void EvaluateTraction(const BallRaceConstants& k, const RaceContactConstants& ra
   using RowMajor = Eigen::Matrix<double, kTractionOutputs, kTractionInputs, Eigen::RowMajor>;
   Eigen::Map<RowMajor> out(jacobian);
   out = jac;
+}
+
+void TractionParameterJacobian(const BallRaceConstants& k, const RaceContactConstants& race,
+                               const std::array<double, kTractionInputs>& x, double* jacobian) {
+  using Jet = ceres::Jet<double, kMaxTractionParameters>;
+  const TractionParameterLaw& law = *k.parameter_law;
+  const int n = static_cast<int>(law.parameters().size());
+  std::array<Jet, kTractionInputs> xj;
+  for (int i = 0; i < kTractionInputs; ++i) xj[i] = Jet(x[i]);
+  const double film = x[10];
+  const double weight = RegimeWeight(film, k.lubricant->critical_film_thickness);
+  auto kappa = [&](const Jet& slip_speed, const Jet& pressure) {
+    const double dry = GuptaTractionCoefficient(k.dry_curve, slip_speed.a);
+    if (weight <= 0.0) return Jet(dry);
+    double gradient[kMaxTractionParameters] = {};
+    Jet lubricated(law.Lubricated(slip_speed.a, pressure.a, race.temperature, x[9], film,
+                                  gradient));
+    for (int i = 0; i < n; ++i) lubricated.v[i] = gradient[i];
+    return BlendTractionCoefficients(lubricated, Jet(dry), Jet(film),
+                                     k.lubricant->critical_film_thickness);
+  };
+  const std::array<Jet, kTractionOutputs> y = IntegrateTractionWith(k, race, xj, kappa);
+  for (int o = 0; o < kTractionOutputs; ++o) {
+    for (int i = 0; i < kMaxTractionParameters; ++i) {
+      jacobian[o * kMaxTractionParameters + i] = i < n ? y[o].v[i] : 0.0;
+    }
+  }
 }
 
 }  // namespace rebdyn

@@ -44,6 +44,7 @@
 #include <array>
 #include <cmath>
 #include <optional>
+#include <stdexcept>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -56,6 +57,7 @@
 #include "src/lubrication/film_thickness.h"
 #include "src/lubrication/lubricant.h"
 #include "src/lubrication/traction_models.h"
+#include "src/lubrication/traction_parameters.h"
 #include "src/lubrication/viscosity.h"
 
 namespace rebdyn {
@@ -116,6 +118,10 @@ struct BallRaceConstants {
   GuptaCurveCoefficients dry_curve;  // fitted lubricant->fallback_dry_curve
   EllipseQuadrature quadrature;
   BallRaceOptions options;
+  // Set only to differentiate in the lubricant's traction parameters θ (quasi-static
+  // sensitivity): then slot i of every Jet the kernel returns also carries ∂/∂θ_i of the
+  // traction (TractionOutputs). Null in every solve.
+  const TractionParameterLaw* parameter_law{nullptr};
 };
 
 template <typename T>
@@ -224,10 +230,13 @@ BallRaceFrame<T> ComputeBallRaceFrame(double ball_diameter, const RaceContactCon
 inline constexpr int kTractionInputs = 11;
 inline constexpr int kTractionOutputs = 8;
 
-template <typename S>
-std::array<S, kTractionOutputs> IntegrateTraction(const BallRaceConstants& k,
-                                                  const RaceContactConstants& race,
-                                                  const std::array<S, kTractionInputs>& x) {
+// The integral with the local law `law(u_s, p)` → κ (a ContactTractionLaw, or the law in
+// the traction parameters of TractionParameterJacobian).
+template <typename S, typename Law>
+std::array<S, kTractionOutputs> IntegrateTractionWith(const BallRaceConstants& k,
+                                                      const RaceContactConstants& race,
+                                                      const std::array<S, kTractionInputs>& x,
+                                                      const Law& law) {
   using std::abs;
   using std::cos;
   using std::sin;
@@ -237,16 +246,12 @@ std::array<S, kTractionOutputs> IntegrateTraction(const BallRaceConstants& k,
   const S& a = x[6];
   const S& b = x[7];
   const S& p_max = x[8];
-  const S& abs_ur = x[9];
-  const S& film = x[10];
   const Lubricant& lub = *k.lubricant;
-  const S temperature(race.temperature);
   const double f = race.curvature_factor;
   const double r_d = 2.0 * f * k.ball_diameter / (2.0 * f + 1.0);
   const EllipseQuadrature& quad = k.quadrature;
   const double eps2 = k.options.slip_regularization * k.options.slip_regularization;
   const S load_scale = p_max * a * b;
-  const ContactTractionLaw<S> law(lub, k.dry_curve, temperature, abs_ur, film);
   std::array<S, kTractionOutputs> out;
   out.fill(S(0.0));
   for (size_t i = 0; i < quad.strip_abscissa.size(); ++i) {
@@ -291,6 +296,21 @@ std::array<S, kTractionOutputs> IntegrateTraction(const BallRaceConstants& k,
   return out;
 }
 
+template <typename S>
+std::array<S, kTractionOutputs> IntegrateTraction(const BallRaceConstants& k,
+                                                  const RaceContactConstants& race,
+                                                  const std::array<S, kTractionInputs>& x) {
+  const ContactTractionLaw<S> law(*k.lubricant, k.dry_curve, S(race.temperature), x[9], x[10]);
+  return IntegrateTractionWith(k, race, x, law);
+}
+
+// ∂y/∂θ of IntegrateTraction's outputs y in the traction parameters θ of k.parameter_law at
+// the inputs x (kTractionOutputs × θ, row-major into `jacobian`, kTractionOutputs ×
+// kMaxTractionParameters entries): IntegrateTractionWith on Jets in θ, with
+// κ = w κ_EHL(θ) + (1 − w) κ_dry (the regime blend of traction_models.h §4, w(h) free of θ).
+void TractionParameterJacobian(const BallRaceConstants& k, const RaceContactConstants& race,
+                               const std::array<double, kTractionInputs>& x, double* jacobian);
+
 // IntegrateTraction at double inputs, with its Jacobian ∂y/∂x (kTractionOutputs × kTractionInputs,
 // row-major) when `jacobian` is not null. The derivative is chained per point by hand through
 // the law's analytic partials (TractionPartials, lubrication/traction_models.h) instead of Jets:
@@ -320,7 +340,20 @@ std::array<T, kTractionOutputs> TractionOutputs(const BallRaceConstants& k,
     for (int i = 0; i < kTractionInputs; ++i) xd[i] = x[i].a;
     std::array<double, kTractionOutputs * kTractionInputs> jacobian;
     EvaluateTraction(k, race, xd, value, jacobian.data());
-    return ChainThroughJacobian<kTractionInputs, kTractionOutputs>(x, value, jacobian);
+    std::array<T, kTractionOutputs> out =
+        ChainThroughJacobian<kTractionInputs, kTractionOutputs>(x, value, jacobian);
+    if (k.parameter_law != nullptr) {
+      const int n = static_cast<int>(k.parameter_law->parameters().size());
+      if (n > T::DIMENSION) {
+        throw std::invalid_argument("TractionOutputs: more traction parameters than Jet slots");
+      }
+      std::array<double, kTractionOutputs * kMaxTractionParameters> by_parameter;
+      TractionParameterJacobian(k, race, xd, by_parameter.data());
+      for (int o = 0; o < kTractionOutputs; ++o) {
+        for (int i = 0; i < n; ++i) out[o].v[i] += by_parameter[o * kMaxTractionParameters + i];
+      }
+    }
+    return out;
   }
 }
 

@@ -1,6 +1,7 @@
 # File formats only: case and lubricant files, the quasi-static report, time series (HDF5,
 # CSV), run summary, checkpoint, atomic writes and the run folder's lock.
 rebdyn_library(io SOURCES yaml_fields.cc case_reader.cc quasistatic_report.cc lubricant_writer.cc
+  bearing_measurements.cc
   time_series.cc run_summary.cc checkpoint.cc atomic_write.cc run_folder.cc
   DEPS rebdyn::dynamics rebdyn::quasistatic rebdyn::model rebdyn::contact rebdyn::base
        yaml-cpp nlohmann_json::nlohmann_json HDF5::HDF5 hdf5::hdf5_hl)

@@ -11,6 +11,7 @@
 
 #include "src/base/errors.h"
 #include "src/io/yaml_fields.h"
+#include "src/lubrication/traction_parameters.h"
 #include "src/quasistatic/case_checks.h"
 
 namespace rebdyn {
@@ -261,6 +262,75 @@ void ReadSolver(MapReader r, const BearingCase& c, SolverSettings* s) {
   s->damping.cage_race = d.Number("cage_race", "-", Range::Closed(0.0, 10.0), 0.0);
 }
 
+// traction.covariance (lubricant_writer.h): parameters (keys of the model's section), units
+// (checked against the model's), matrix (k rows of k numbers, symmetric), source (text).
+void ReadTractionCovariance(MapReader c, Lubricant* lub) {
+  TractionCovariance cov;
+  cov.source = c.Text("source", "");
+  ProblemList& problems = *c.problems();
+  const std::string where = c.path();
+  const YAML::Node names = c.Raw("parameters");
+  const YAML::Node units = c.Raw("units");
+  const YAML::Node matrix = c.Raw("matrix");
+  if (!names.IsDefined() || !names.IsSequence() || names.size() == 0) {
+    problems.Add(c.mark(), where + ".parameters: missing or not a list of parameter keys");
+    return;
+  }
+  const std::vector<TractionParameterInfo>& table = TractionParameterTable(lub->traction_model);
+  for (size_t i = 0; i < names.size(); ++i) {
+    const std::string key = names[i].IsScalar() ? names[i].as<std::string>() : "";
+    const int index = TractionParameterIndex(lub->traction_model, key);
+    if (index < 0) {
+      std::ostringstream msg;
+      msg << where << ".parameters[" << i << "] = '" << key << "' is not a parameter of the "
+          << TractionModelKey(lub->traction_model) << " model (allowed:";
+      for (const TractionParameterInfo& p : table) msg << " " << p.key;
+      msg << ")";
+      problems.Add(names[i].Mark(), msg.str());
+      continue;
+    }
+    if (units.IsDefined() && units.IsSequence() && i < units.size() && units[i].IsScalar() &&
+        units[i].as<std::string>() != table[index].unit) {
+      problems.Add(units[i].Mark(), where + ".units[" + std::to_string(i) + "] = '" +
+                                        units[i].as<std::string>() + "' for " + key +
+                                        " (must be '" + std::string(table[index].unit) + "')");
+    }
+    cov.parameters.push_back(key);
+  }
+  const size_t k = names.size();
+  if (!matrix.IsDefined() || !matrix.IsSequence() || matrix.size() != k) {
+    problems.Add(c.mark(), where + ".matrix: missing or not " + std::to_string(k) +
+                               " rows (one per parameter)");
+    return;
+  }
+  cov.matrix.resize(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(k));
+  for (size_t i = 0; i < k; ++i) {
+    if (!matrix[i].IsSequence() || matrix[i].size() != k) {
+      problems.Add(matrix[i].Mark(), where + ".matrix[" + std::to_string(i) + "]: not a row of " +
+                                         std::to_string(k) + " numbers");
+      return;
+    }
+    for (size_t j = 0; j < k; ++j) {
+      try {
+        cov.matrix(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
+            matrix[i][j].as<double>();
+      } catch (const YAML::Exception&) {
+        problems.Add(matrix[i][j].Mark(), where + ".matrix[" + std::to_string(i) + "][" +
+                                              std::to_string(j) + "]: not a number");
+        return;
+      }
+    }
+  }
+  if (cov.parameters.size() != k) return;  // a bad key was reported
+  try {
+    cov.Validate(lub->traction_model, where);
+  } catch (const std::invalid_argument& e) {
+    problems.Add(c.mark(), e.what());
+    return;
+  }
+  lub->traction_covariance = std::move(cov);
+}
+
 void ReadLubricantMap(MapReader r, Lubricant* lub) {
   lub->name = r.Text("name");
   ViscosityLaw& v = lub->viscosity;
@@ -334,6 +404,7 @@ void ReadLubricantMap(MapReader r, Lubricant* lub) {
     lub->eyring.max_coefficient = e.Number("max_coefficient", "-", Range::Closed(0.0, 1.0), 0.0);
   }
   lub->fallback_dry_curve = ReadDryTraction(t.Section("fallback"));
+  if (t.Has("covariance")) ReadTractionCovariance(t.Section("covariance"), lub);
 }
 
 }  // namespace
@@ -468,6 +539,7 @@ Lubricant ReadLubricantFile(const std::string& path) {
   if (!root) throw InputError(problems.problems());
   ReadLubricantMap(MapReader(*root, "", &problems), &lub);
   if (!problems.empty()) throw InputError(problems.problems());
+  lub.source_file = path;
   return lub;
 }
 

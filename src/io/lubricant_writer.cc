@@ -3,10 +3,12 @@
 #include <yaml-cpp/yaml.h>
 
 #include <charconv>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
 #include "src/io/atomic_write.h"
+#include "src/lubrication/traction_parameters.h"
 
 namespace rebdyn {
 namespace {
@@ -23,7 +25,11 @@ class YamlLines {
  public:
   void Key(int indent, const std::string& key, const std::string& value,
            const std::string& comment = "") {
-    std::string line = std::string(indent, ' ') + key + ": " + value;
+    Line(indent, key + ": " + value, comment);
+  }
+  // One line as given (a list item, a section with a comment).
+  void Line(int indent, const std::string& text, const std::string& comment = "") {
+    std::string line = std::string(indent, ' ') + text;
     if (!comment.empty()) {
       if (line.size() < 40) line.resize(40, ' ');
       line += "  # " + comment;
@@ -124,6 +130,36 @@ std::string FormatLubricantYaml(const Lubricant& lub, const std::vector<std::str
   y.Number(4, "infinite_slip", f.infinite_slip_coefficient, "-", "(kappa_inf)");
   y.Number(4, "maximum", f.max_coefficient, "-", "(kappa_max)");
   y.Number(4, "slip_at_maximum", f.slip_at_max, "m/s", "(u_max)");
+  if (lub.traction_covariance) {
+    const TractionCovariance& c = *lub.traction_covariance;
+    y.Line(2, "covariance:", "of the fitted parameters above, in their units (unit_i unit_j)");
+    if (!c.source.empty()) y.Key(4, "source", Quoted(c.source));
+    std::ostringstream names, units;
+    names << "[";
+    units << "[";
+    for (size_t i = 0; i < c.parameters.size(); ++i) {
+      const TractionParameterInfo& p = TractionParameter(lub.traction_model, c.parameters[i]);
+      names << (i > 0 ? ", " : "") << c.parameters[i];
+      units << (i > 0 ? ", " : "") << Quoted(std::string(p.unit));
+    }
+    names << "]";
+    units << "]";
+    y.Key(4, "parameters", names.str());
+    y.Key(4, "units", units.str());
+    y.Section(4, "matrix");
+    for (Eigen::Index i = 0; i < c.matrix.rows(); ++i) {
+      std::ostringstream row, comment;
+      row << "- [";
+      for (Eigen::Index j = 0; j < c.matrix.cols(); ++j) {
+        row << (j > 0 ? ", " : "") << RoundTrip(c.matrix(i, j));
+      }
+      row << "]";
+      comment << c.parameters[i] << ": standard error "
+              << RoundTrip(std::sqrt(c.matrix(i, i))) << " "
+              << TractionParameter(lub.traction_model, c.parameters[i]).unit;
+      y.Line(6, row.str(), comment.str());
+    }
+  }
   return y.str();
 }
 

@@ -1,5 +1,6 @@
 #include "src/io/quasistatic_report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <numbers>
@@ -326,6 +327,124 @@ std::string StiffnessRossTableCsv(const std::vector<StiffnessAtSpeed>& points) {
         << "," << k(0, 0) << ",0,0,0,0,0\n";
   }
   return out.str();
+}
+
+namespace {
+
+// "viscosity 78 %, temperature_coefficient 21 %": the parameters with a share ≥ 5 %, largest
+// first (all when none reaches 5 %).
+std::string DominantParameters(const UncertainQuantity& q, const std::vector<std::string>& keys) {
+  std::vector<size_t> order(keys.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return std::fabs(q.variance_share[a]) > std::fabs(q.variance_share[b]);
+  });
+  std::ostringstream out;
+  int listed = 0;
+  for (const size_t i : order) {
+    if (listed > 0 && std::fabs(q.variance_share[i]) < 0.05) break;
+    out << (listed > 0 ? ", " : "") << keys[i] << " " << Fixed(100.0 * q.variance_share[i], 0)
+        << " %";
+    ++listed;
+  }
+  return q.standard_deviation > 0.0 ? out.str() : "-";
+}
+
+std::string PlusMinus(const UncertainQuantity& q) {
+  std::ostringstream out;
+  out << std::setprecision(6) << q.value << " ± " << std::setprecision(3) << q.standard_deviation;
+  return out.str();
+}
+
+}  // namespace
+
+std::string TractionUncertaintyReport(const TractionUncertainty& u) {
+  std::ostringstream out;
+  out << "\nTraction uncertainty (covariance of " << u.lubricant_file << ": " << u.covariance_source
+      << "; linearised with the exact dx/dθ = −F_x⁻¹ F_θ of the traction balance)\n";
+  const Eigen::Index k = u.values.size();
+  TextTable pt({"parameter", "value", "1σ", "unit", "correlation"});
+  const Eigen::VectorXd sd = u.covariance.diagonal().cwiseSqrt();
+  for (Eigen::Index i = 0; i < k; ++i) {
+    std::ostringstream corr;
+    for (Eigen::Index j = 0; j < k; ++j) {
+      const double r = sd(i) > 0.0 && sd(j) > 0.0 ? u.covariance(i, j) / (sd(i) * sd(j)) : 0.0;
+      corr << (j > 0 ? " " : "") << Fixed(r, 3);
+    }
+    pt.AddRow({u.parameters[i], Sci(u.values(i), 5), Sci(sd(i), 3), u.units[i], corr.str()});
+  }
+  out << pt.Render();
+  TextTable bt({"quantity", "value ± 1σ", "unit", "dominant parameters (share of variance)"});
+  for (const UncertainQuantity& q : u.bearing) {
+    bt.AddRow({q.label, PlusMinus(q), q.unit, DominantParameters(q, u.parameters)});
+  }
+  out << bt.Render();
+  TextTable ball({"ball", "spin o [rad/s]", "roll o [rad/s]", "spin/roll o", "spin i [rad/s]",
+                  "roll i [rad/s]", "spin/roll i"});
+  for (size_t j = 0; j < u.balls.size(); ++j) {
+    const BallUncertainty& b = u.balls[j];
+    ball.AddRow({std::to_string(j + 1), PlusMinus(b.outer_spin), PlusMinus(b.outer_roll),
+                 PlusMinus(b.outer_spin_to_roll), PlusMinus(b.inner_spin), PlusMinus(b.inner_roll),
+                 PlusMinus(b.inner_spin_to_roll)});
+  }
+  out << "Ball spin and roll ± 1σ\n" << ball.Render();
+  return out.str();
+}
+
+nlohmann::json TractionUncertaintyJson(const TractionUncertainty& u) {
+  const Eigen::Index k = u.values.size();
+  nlohmann::json parameters = nlohmann::json::array();
+  nlohmann::json covariance = nlohmann::json::array();
+  nlohmann::json correlation = nlohmann::json::array();
+  const Eigen::VectorXd sd = u.covariance.diagonal().cwiseSqrt();
+  for (Eigen::Index i = 0; i < k; ++i) {
+    parameters.push_back({{"key", u.parameters[i]},
+                          {"unit", u.units[i]},
+                          {"value", u.values(i)},
+                          {"standard_error", sd(i)}});
+    nlohmann::json row = nlohmann::json::array(), corr = nlohmann::json::array();
+    for (Eigen::Index j = 0; j < k; ++j) {
+      row.push_back(u.covariance(i, j));
+      corr.push_back(sd(i) > 0.0 && sd(j) > 0.0 ? u.covariance(i, j) / (sd(i) * sd(j)) : 0.0);
+    }
+    covariance.push_back(row);
+    correlation.push_back(corr);
+  }
+  auto quantity = [&](const UncertainQuantity& q, bool full) {
+    nlohmann::json j = {{"value", q.value}, {"sigma", q.standard_deviation}};
+    if (full) {
+      j["unit"] = q.unit;
+      nlohmann::json gradient, share;
+      for (Eigen::Index i = 0; i < k; ++i) {
+        gradient[u.parameters[i]] = q.gradient(i);
+        share[u.parameters[i]] = q.variance_share[i];
+      }
+      j["gradient"] = gradient;
+      j["variance_share"] = share;
+    }
+    return j;
+  };
+  nlohmann::json outputs;
+  for (const UncertainQuantity& q : u.bearing) outputs[q.key] = quantity(q, true);
+  nlohmann::json balls = nlohmann::json::array();
+  for (const BallUncertainty& b : u.balls) {
+    balls.push_back({{"inner",
+                      {{b.inner_spin.key, quantity(b.inner_spin, false)},
+                       {b.inner_roll.key, quantity(b.inner_roll, false)},
+                       {b.inner_spin_to_roll.key, quantity(b.inner_spin_to_roll, false)}}},
+                     {"outer",
+                      {{b.outer_spin.key, quantity(b.outer_spin, false)},
+                       {b.outer_roll.key, quantity(b.outer_roll, false)},
+                       {b.outer_spin_to_roll.key, quantity(b.outer_spin_to_roll, false)}}}});
+  }
+  return {{"lubricant_file", u.lubricant_file},
+          {"covariance_source", u.covariance_source},
+          {"method", "linearised: exact dx/dtheta = -F_x^-1 F_theta (implicit-function theorem)"},
+          {"parameters", parameters},
+          {"covariance", covariance},
+          {"correlation", correlation},
+          {"outputs", outputs},
+          {"balls", balls}};
 }
 
 }  // namespace rebdyn

@@ -7,6 +7,7 @@
 
 #include "src/quasistatic/analysis.h"
 #include "src/quasistatic/stiffness.h"
+#include "src/quasistatic/traction_uncertainty.h"
 
 namespace rebdyn {
 
@@ -21,6 +22,18 @@ std::string QuasiStaticReport(const BearingCase& c, const QuasiStaticAnalysis& a
 nlohmann::json QuasiStaticJson(const BearingCase& c, const QuasiStaticAnalysis& a);
 
 const char* SpeedHypothesisName(SpeedHypothesis h);
+
+// `quasistatic --traction-uncertainty`: the parameters with their standard errors and
+// correlations, then "value ± 1σ" of cage speed, skid, power loss and torque with the
+// parameters that dominate each (share of the variance), and per ball spin and roll ± 1σ.
+std::string TractionUncertaintyReport(const TractionUncertainty& u);
+
+// The `traction_uncertainty` object of the quasi-static JSON (docs/contracts.md): lubricant_file,
+// covariance_source, method, parameters [{key, unit, value, standard_error}], covariance (k × k),
+// correlation (k × k), outputs {cage_speed_rpm, cage_skid, power_loss_W, torque_Nm: {value,
+// sigma, unit, gradient {key: d/dθ}, variance_share {key: s_i}}}, balls [{inner, outer:
+// {spin_rad_s, roll_rad_s, spin_to_roll: {value, sigma}}}].
+nlohmann::json TractionUncertaintyJson(const TractionUncertainty& u);
 
 // Output of `rebdyn stiffness`: per speed the 5 × 5 matrix with its units, and a ROSS table.
 std::string StiffnessReport(const BearingCase& c, const std::vector<StiffnessAtSpeed>& points);

@@ -2,5 +2,5 @@
 # Boost.Math (header-only, Debian libboost-dev) provides the TOMS 748 root finder used by
 # traction_curve.cc.
 rebdyn_library(lubrication
-  SOURCES lubricant.cc traction_curve.cc
+  SOURCES lubricant.cc traction_curve.cc traction_parameters.cc
   DEPS rebdyn::base rebdyn::contact Boost::headers)

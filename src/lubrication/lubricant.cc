@@ -116,6 +116,9 @@ void Lubricant::Validate() const {
   }
   RequireNonNegative(prefix, "critical_film_thickness", critical_film_thickness, "m");
   fallback_dry_curve.Validate(prefix + ".fallback_dry_curve");
+  if (traction_covariance) {
+    traction_covariance->Validate(traction_model, prefix + ".traction.covariance");
+  }
 }
 
 }  // namespace rebdyn

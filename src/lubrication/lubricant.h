@@ -12,9 +12,11 @@
 // bad field, its value, its unit and the allowed range.
 #pragma once
 
+#include <Eigen/Core>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace rebdyn {
 
@@ -143,6 +145,19 @@ enum class TractionModel {
   kThermalEyring,   // thermal Eyring, τ_L(p, T), Roelands viscosity (ThermalEyringParams)
 };
 
+// The covariance of a lubricant's fitted traction parameters (written by `rebdyn calibrate` and
+// `rebdyn calibrate-bearing`; the lubricant file's traction.covariance): the parameters by their
+// keys in the traction model's section (traction_parameters.h), in the file's units.
+struct TractionCovariance {
+  std::vector<std::string> parameters;  // keys, e.g. {"viscosity", "temperature_coefficient"}
+  Eigen::MatrixXd matrix;               // [k × k], entry (i, j) in unit_i × unit_j
+  std::string source;                   // how it was estimated (one line)
+
+  // Checks the keys against the model's parameters, the size, symmetry, finite entries and a
+  // non-negative diagonal; throws std::invalid_argument naming the problem.
+  void Validate(TractionModel model, std::string_view prefix = "TractionCovariance") const;
+};
+
 // Everything the lubrication kernels need about one lubricant at one interface.
 struct Lubricant {
   std::string name;
@@ -159,6 +174,9 @@ struct Lubricant {
   // "Traction parameters out of lubricant model bounds" (seed Appendix A, block 3), also the
   // metal-contact set below h_crit. Seed: κ0 = 0, κ∞ = 0.016, κmax = 0.02 at 1 m/s.
   DryTractionCurve fallback_dry_curve{0.0, 0.016, 0.02, 1.0};
+  // Of the fitted traction parameters; absent when the file has none.
+  std::optional<TractionCovariance> traction_covariance;
+  std::string source_file;  // the lubricant file read ("" for an inline map)
 
   // Checks the viscosity law, K_f, the parameters of the chosen traction model, h_crit and the
   // fallback curve.

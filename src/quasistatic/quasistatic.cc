@@ -6,11 +6,13 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 
 #include "src/interactions/drag.h"
+#include "src/lubrication/traction_parameters.h"
 #include "src/model/ball_balance.h"
 #include "src/model/race_kinematics.h"
 #include "src/numerics/sundials_support.h"
@@ -58,9 +60,18 @@ struct BallTerms {
 class QuasiStaticProblem : public NonlinearSystem {
  public:
   QuasiStaticProblem(const BearingModel& model, const QuasiStaticOptions& options, Layout layout)
-      : model_(model), options_(options), layout_(layout) {
+      : model_(model), options_(options), layout_(layout), ball_race_(&model.ball_race()) {
     const OperatingConditions& op = model.input().operating;
     fixed_tilt_ = {op.moment_given ? 0.0 : op.misalignment, 0.0};
+  }
+  QuasiStaticProblem(const QuasiStaticProblem&) = delete;
+  QuasiStaticProblem& operator=(const QuasiStaticProblem&) = delete;
+  // Differentiation in the traction parameters θ of `law` (BallRaceConstants::parameter_law):
+  // Jets evaluated by Equations then carry ∂/∂θ_i in slot i as well. Not for solving.
+  void SetParameterLaw(const TractionParameterLaw* law) {
+    parameter_constants_ = model_.ball_race();
+    parameter_constants_->parameter_law = law;
+    ball_race_ = &*parameter_constants_;
   }
   void SetStage(Stage stage) { stage_ = stage; }
   // Pseudo-transient continuation (Kelley & Keyes 1998): adds the implicit-Euler inertia terms
@@ -102,6 +113,10 @@ class QuasiStaticProblem : public NonlinearSystem {
 
   void Residual(const Eigen::VectorXd& x, Eigen::VectorXd* f) const override;
   void Jacobian(const Eigen::VectorXd& x, Eigen::MatrixXd* jac) const override;
+  // F(x) = 0 without the pseudo-transient terms, for any scalar (Residual is its double form).
+  template <typename T>
+  void Equations(const Eigen::Matrix<T, Eigen::Dynamic, 1>& x,
+                 Eigen::Matrix<T, Eigen::Dynamic, 1>* f) const;
   // Σ over the balls of their force (x, y, z) and moment (y, z) on the inner ring.
   RingVector BallLoadOnRing(const Eigen::VectorXd& x) const {
     const Eigen::Matrix<double, 5, 1> ring = Ring(x);
@@ -116,11 +131,25 @@ class QuasiStaticProblem : public NonlinearSystem {
     return load;
   }
   const Layout& layout() const { return layout_; }
-  Eigen::Matrix<double, 5, 1> Ring(const Eigen::VectorXd& x) const {
-    Eigen::Matrix<double, 5, 1> r;
-    r << x(0), x(1), x(2), layout_.ring == 5 ? x(3) : fixed_tilt_[0],
-        layout_.ring == 5 ? x(4) : fixed_tilt_[1];
+  template <typename T>
+  Eigen::Matrix<T, 5, 1> Ring(const Eigen::Matrix<T, Eigen::Dynamic, 1>& x) const {
+    Eigen::Matrix<T, 5, 1> r;
+    r << x(0), x(1), x(2), layout_.ring == 5 ? x(3) : T(fixed_tilt_[0]),
+        layout_.ring == 5 ? x(4) : T(fixed_tilt_[1]);
     return r;
+  }
+  // Power of the ball's drag and churning [W]: D |r θ̇| + |M_churn| |ω_b|.
+  template <typename T>
+  static T DragPower(const BallTerms<T>& t, const T& radial_position) {
+    using std::abs;
+    return t.drag * abs(radial_position * t.orbital_speed) + t.churning * t.omega.norm();
+  }
+  // Power of the land drag and cage churning [W]: T_land (ω_guide − ω_c) − M_churn ω_c.
+  template <typename T>
+  T CagePower(const T& cage_speed) const {
+    T land(0.0), churn(0.0);
+    CageDragMoments(cage_speed, &land, &churn);
+    return land * (T(guide_speed()) - cage_speed) - churn * cage_speed;
   }
   double inner_speed() const {
     return stage_.speed_fraction * model_.input().operating.inner_speed;
@@ -147,6 +176,8 @@ class QuasiStaticProblem : public NonlinearSystem {
   const BearingModel& model_;
   const QuasiStaticOptions& options_;
   Layout layout_;
+  const BallRaceConstants* ball_race_;                    // the model's, or parameter_constants_
+  std::optional<BallRaceConstants> parameter_constants_;  // with a parameter law
   Stage stage_;
   std::array<double, 2> fixed_tilt_{};
   // Inertia of the pseudo-transient rows [kg m²]: ball, and cage with its balls.
@@ -217,7 +248,7 @@ BallTerms<T> QuasiStaticProblem::Ball(int j, const T* ring, const T* ball,
   state.position = ball[0] * e1 + ball[1] * e_r;
   const Vec3<T>& b = state.position;
   BallTerms<T> out;
-  const BallRaceConstants& k = model_.ball_race();
+  const BallRaceConstants& k = *ball_race_;
   if (stage_.hypothesis == SpeedHypothesis::kTraction) {
     state.orbital_rate = cage_speed;
     state.angular_velocity = ball[2] * e1 + ball[3] * e_r + ball[4] * e_t;
@@ -311,28 +342,35 @@ void QuasiStaticProblem::CageDragMoments(const T& cage_speed, T* land_torque,
   }
 }
 
-void QuasiStaticProblem::Residual(const Eigen::VectorXd& x, Eigen::VectorXd* f) const {
+template <typename T>
+void QuasiStaticProblem::Equations(const Eigen::Matrix<T, Eigen::Dynamic, 1>& x,
+                                   Eigen::Matrix<T, Eigen::Dynamic, 1>* f) const {
   const Layout& l = layout_;
   f->setZero(l.size());
-  const Eigen::Matrix<double, 5, 1> ring = Ring(x);
-  const double cage_speed = l.cage ? x(l.Cage()) : 0.0;
+  const Eigen::Matrix<T, 5, 1> ring = Ring(x);
+  const T cage_speed = l.cage ? x(l.Cage()) : T(0.0);
   const OperatingConditions& op = model_.input().operating;
-  Vec3<double> ring_force(op.axial_load, 0.0, op.radial_load);
-  Vec3<double> ring_moment(0.0, op.moment_given ? op.moment : 0.0, 0.0);
-  double cage_moment = 0.0;
+  Vec3<T> ring_force(T(op.axial_load), T(0.0), T(op.radial_load));
+  Vec3<T> ring_moment(T(0.0), T(op.moment_given ? op.moment : 0.0), T(0.0));
+  T cage_moment(0.0);
   for (int j = 0; j < l.balls; ++j) {
-    const BallTerms<double> t = Ball<double>(j, ring.data(), x.data() + l.Ball(j), cage_speed);
+    const BallTerms<T> t = Ball<T>(j, ring.data(), x.data() + l.Ball(j), cage_speed);
     f->segment(l.Ball(j), l.per_ball) = t.residual.head(l.per_ball);
     ring_force += t.force_on_inner;
     ring_moment += t.moment_on_inner;
     cage_moment += t.cage_moment;
   }
-  f->head<3>() = ring_force;
-  if (l.ring == 5) f->segment<2>(3) = ring_moment.tail<2>();
+  f->template head<3>() = ring_force;
+  if (l.ring == 5) f->template segment<2>(3) = ring_moment.template tail<2>();
   if (l.cage) {
     CageTerms(cage_speed, &cage_moment);
     (*f)(l.Cage()) = cage_moment;
   }
+}
+
+void QuasiStaticProblem::Residual(const Eigen::VectorXd& x, Eigen::VectorXd* f) const {
+  const Layout& l = layout_;
+  Equations<double>(x, f);
   if (previous_ != nullptr && l.cage) {
     const double cb = BallInertia() / pseudo_time_step_;
     for (int j = 0; j < l.balls; ++j) {
@@ -576,6 +614,56 @@ std::unique_ptr<QuasiStaticProblem> PrepareStage(const BearingModel& model,
   return problem;
 }
 
+// The solution's physical quantities at the unknowns xt of `problem`.
+void CollectSolution(const QuasiStaticProblem& problem, const BearingModel& model,
+                     const QuasiStaticOptions& options, const Eigen::VectorXd& xt,
+                     QuasiStaticSolution* solution) {
+  QuasiStaticSolution& sol = *solution;
+  const Layout& layout = problem.layout();
+  const OperatingConditions& op = model.input().operating;
+  sol.balls.clear();
+  sol.contact_power_loss = sol.drag_power_loss = sol.cage_power_loss = sol.load_slip = 0.0;
+  sol.speed_hypothesis = problem.stage().hypothesis;
+  sol.ring_displacement = problem.Ring(xt);
+  const double cage_speed = layout.cage ? xt(layout.Cage()) : 0.0;
+  Vec3<double> ring_moment = Vec3<double>::Zero();
+  double orbit_sum = 0.0;
+  for (int j = 0; j < layout.balls; ++j) {
+    const BallTerms<double> t = problem.Ball<double>(j, sol.ring_displacement.data(),
+                                                     xt.data() + layout.Ball(j), cage_speed);
+    const double psi = model.BallAzimuth(j);
+    const Vec3<double> e_r(0.0, std::cos(psi), std::sin(psi));
+    const Vec3<double> e_t(0.0, -std::sin(psi), std::cos(psi));
+    QuasiStaticBall b;
+    b.azimuth = psi;
+    b.axial_position = xt(layout.Ball(j));
+    b.radial_position = xt(layout.Ball(j) + 1);
+    b.orbital_speed = t.orbital_speed;
+    b.angular_velocity << t.omega(0), t.omega.dot(e_r), t.omega.dot(e_t);
+    b.inner = t.inner;
+    b.outer = t.outer;
+    b.centrifugal_force = t.centrifugal;
+    b.gyroscopic_moment = t.gyroscopic_moment;
+    b.cage_force = layout.per_ball == 6 ? xt(layout.Ball(j) + 5) : 0.0;
+    b.drag_force = t.drag;
+    b.churning_moment = t.churning;
+    const double drag_loss = QuasiStaticProblem::DragPower(t, b.radial_position);
+    b.power_loss = t.inner.power_loss + t.outer.power_loss + drag_loss;
+    sol.contact_power_loss += t.inner.power_loss + t.outer.power_loss;
+    sol.drag_power_loss += drag_loss;
+    sol.load_slip += t.inner.load_slip + t.outer.load_slip;
+    ring_moment += t.moment_on_inner;
+    orbit_sum += t.orbital_speed;
+    sol.balls.push_back(b);
+  }
+  sol.cage_speed = layout.cage ? cage_speed : orbit_sum / layout.balls;
+  if (layout.cage && options.cage_drag) sol.cage_power_loss = problem.CagePower(cage_speed);
+  if (!op.moment_given) sol.reaction_moment = -ring_moment.tail<2>();
+  sol.power_loss = sol.contact_power_loss + sol.drag_power_loss + sol.cage_power_loss;
+  const double relative_speed = std::fabs(op.inner_speed - op.outer_speed);
+  sol.torque = relative_speed > 0.0 ? sol.power_loss / relative_speed : 0.0;
+}
+
 }  // namespace
 
 std::unique_ptr<NonlinearSystem> MakeQuasiStaticSystem(const BearingModel& model,
@@ -600,7 +688,6 @@ QuasiStaticSolution SolveQuasiStatic(const BearingModel& model, const QuasiStati
       PrepareStage(model, options, options.speed_hypothesis, spinning ? 1.0 : 0.0, &xt,
                    &sol.total_iterations, &sol.newton);
   const QuasiStaticProblem& problem = *problem_ptr;
-  const Layout& layout = problem.layout();
   if (problem.stage().hypothesis == SpeedHypothesis::kTraction) {
     // Pseudo-transient continuation from the race-control start (Kelley & Keyes 1998): Δτ
     // grows by switched evolution relaxation, Δτ_k+1 = Δτ_k ‖F_k−1‖/‖F_k‖ (between ×1.25 and ×4),
@@ -636,62 +723,19 @@ QuasiStaticSolution SolveQuasiStatic(const BearingModel& model, const QuasiStati
   sol.newton = Solve(problem, model, options, &xt, problem.stage());
   sol.total_iterations += sol.newton.iterations;
 
-  // Collect the solution.
-  sol.speed_hypothesis = problem.stage().hypothesis;
-  sol.ring_displacement = problem.Ring(xt);
-  const double cage_speed = layout.cage ? xt(layout.Cage()) : 0.0;
-  Vec3<double> ring_moment = Vec3<double>::Zero();
-  double orbit_sum = 0.0;
-  for (int j = 0; j < layout.balls; ++j) {
-    const BallTerms<double> t = problem.Ball<double>(j, sol.ring_displacement.data(),
-                                                     xt.data() + layout.Ball(j), cage_speed);
-    const double psi = model.BallAzimuth(j);
-    const Vec3<double> e_r(0.0, std::cos(psi), std::sin(psi));
-    const Vec3<double> e_t(0.0, -std::sin(psi), std::cos(psi));
-    QuasiStaticBall b;
-    b.azimuth = psi;
-    b.axial_position = xt(layout.Ball(j));
-    b.radial_position = xt(layout.Ball(j) + 1);
-    b.orbital_speed = t.orbital_speed;
-    b.angular_velocity << t.omega(0), t.omega.dot(e_r), t.omega.dot(e_t);
-    b.inner = t.inner;
-    b.outer = t.outer;
-    b.centrifugal_force = t.centrifugal;
-    b.gyroscopic_moment = t.gyroscopic_moment;
-    b.cage_force = layout.per_ball == 6 ? xt(layout.Ball(j) + 5) : 0.0;
-    b.drag_force = t.drag;
-    b.churning_moment = t.churning;
-    const double drag_loss =
-        t.drag * std::fabs(b.radial_position * b.orbital_speed) + t.churning * t.omega.norm();
-    b.power_loss = t.inner.power_loss + t.outer.power_loss + drag_loss;
-    sol.contact_power_loss += t.inner.power_loss + t.outer.power_loss;
-    sol.drag_power_loss += drag_loss;
-    sol.load_slip += t.inner.load_slip + t.outer.load_slip;
-    ring_moment += t.moment_on_inner;
-    orbit_sum += t.orbital_speed;
-    sol.balls.push_back(b);
-  }
-  sol.cage_speed = layout.cage ? cage_speed : orbit_sum / layout.balls;
-  if (layout.cage && options.cage_drag) {
-    double land = 0.0, churn = 0.0;
-    problem.CageDragMoments(cage_speed, &land, &churn);
-    sol.cage_power_loss = land * (problem.guide_speed() - cage_speed) - churn * cage_speed;
-  }
-  if (!op.moment_given) sol.reaction_moment = -ring_moment.tail<2>();
-  sol.power_loss = sol.contact_power_loss + sol.drag_power_loss + sol.cage_power_loss;
-  const double relative_speed = std::fabs(op.inner_speed - op.outer_speed);
-  sol.torque = relative_speed > 0.0 ? sol.power_loss / relative_speed : 0.0;
+  CollectSolution(problem, model, options, xt, &sol);
   return sol;
 }
 
 namespace {
 
-// The problem of a solved equilibrium with all five ring coordinates as unknowns, and in *x the
-// solution's unknowns in its layout [ring (5) | balls | cage].
+// The problem of a solved equilibrium with all five ring coordinates as unknowns (or, with
+// all_ring = false, those the solve has: three, five when a moment is given), and in *x the
+// solution's unknowns in its layout [ring | balls | cage].
 std::unique_ptr<QuasiStaticProblem> SolvedProblem(const BearingModel& model,
                                                   const QuasiStaticOptions& options,
                                                   const QuasiStaticSolution& solution,
-                                                  Eigen::VectorXd* x) {
+                                                  Eigen::VectorXd* x, bool all_ring = true) {
   if (static_cast<int>(solution.balls.size()) != model.ball_count()) {
     throw std::invalid_argument("quasi-static solution of " +
                                 std::to_string(solution.balls.size()) + " balls for a model of " +
@@ -699,14 +743,14 @@ std::unique_ptr<QuasiStaticProblem> SolvedProblem(const BearingModel& model,
   }
   const bool traction = solution.speed_hypothesis == SpeedHypothesis::kTraction;
   Layout l;
-  l.ring = 5;
+  l.ring = all_ring || model.input().operating.moment_given ? 5 : 3;
   l.per_ball = traction ? 6 : 2;
   l.balls = model.ball_count();
   l.cage = traction;
   auto problem = std::make_unique<QuasiStaticProblem>(model, options, l);
   problem->SetStage({solution.speed_hypothesis, 1.0});
   x->resize(l.size());
-  x->head<5>() = solution.ring_displacement;
+  x->head(l.ring) = solution.ring_displacement.head(l.ring);
   for (int j = 0; j < l.balls; ++j) {
     const QuasiStaticBall& b = solution.balls[j];
     (*x)(l.Ball(j)) = b.axial_position;
@@ -785,6 +829,112 @@ RingVector RingLoadAtDisplacement(const BearingModel& model, const QuasiStaticOp
     throw SolverError(msg.str());
   }
   return problem->BallLoadOnRing(fixed.Full(b));
+}
+
+Eigen::MatrixXd ImplicitFunctionDerivative(const Eigen::MatrixXd& unknowns_jacobian,
+                                           const Eigen::MatrixXd& parameter_jacobian,
+                                           const std::string& what) {
+  const Eigen::FullPivLU<Eigen::MatrixXd> lu(unknowns_jacobian);
+  if (!lu.isInvertible()) {
+    std::ostringstream msg;
+    msg << what << ": the Jacobian of the equilibrium in its unknowns (" << lu.rows() << " x "
+        << lu.cols() << ") is singular (rank " << lu.rank()
+        << "); a ball is free of both races or the cage speed is undetermined";
+    throw SolverError(msg.str());
+  }
+  return -lu.solve(parameter_jacobian);
+}
+
+QuasiStaticSolution ResolveQuasiStatic(const BearingModel& model, const QuasiStaticOptions& options,
+                                       const QuasiStaticSolution& start) {
+  Eigen::VectorXd x;
+  const std::unique_ptr<QuasiStaticProblem> problem =
+      SolvedProblem(model, options, start, &x, /*all_ring=*/false);
+  QuasiStaticSolution sol;
+  sol.newton = Solve(*problem, model, options, &x, problem->stage());
+  sol.total_iterations = sol.newton.iterations;
+  CollectSolution(*problem, model, options, x, &sol);
+  return sol;
+}
+
+TractionSensitivity QuasiStaticTractionSensitivity(const BearingModel& model,
+                                                   const QuasiStaticOptions& options,
+                                                   const QuasiStaticSolution& solution,
+                                                   const TractionParameterLaw& law) {
+  using ParameterJet = ceres::Jet<double, kMaxTractionParameters>;
+  using JetVector = Eigen::Matrix<ParameterJet, Eigen::Dynamic, 1>;
+  if (solution.speed_hypothesis != SpeedHypothesis::kTraction) {
+    throw std::invalid_argument(
+        "traction-parameter sensitivity: the solution must use the traction hypothesis (race "
+        "control does not depend on the traction law)");
+  }
+  const int k = static_cast<int>(law.parameters().size());
+  if (k < 1 || k > kMaxTractionParameters) {
+    throw std::invalid_argument("traction-parameter sensitivity: " + std::to_string(k) +
+                                " parameters (allowed 1.." +
+                                std::to_string(kMaxTractionParameters) + ")");
+  }
+  // F(x; θ) = 0 in the solve's own unknowns x (ring coordinates the loads balance, balls, cage).
+  Eigen::VectorXd x;
+  const std::unique_ptr<QuasiStaticProblem> problem =
+      SolvedProblem(model, options, solution, &x, /*all_ring=*/false);
+  Eigen::MatrixXd f_x;
+  problem->Jacobian(x, &f_x);
+  const std::unique_ptr<QuasiStaticProblem> by_parameter =
+      SolvedProblem(model, options, solution, &x, /*all_ring=*/false);
+  by_parameter->SetParameterLaw(&law);
+  JetVector xj(x.size());
+  for (Eigen::Index i = 0; i < x.size(); ++i) xj(i) = ParameterJet(x(i));
+  JetVector fj;
+  by_parameter->Equations(xj, &fj);
+  Eigen::MatrixXd f_theta(x.size(), k);
+  for (Eigen::Index r = 0; r < x.size(); ++r) {
+    for (int i = 0; i < k; ++i) f_theta(r, i) = fj(r).v[i];
+  }
+  TractionSensitivity out;
+  out.parameters = law.parameters();
+  out.unknowns = ImplicitFunctionDerivative(f_x, f_theta, "traction-parameter sensitivity");
+
+  // The outputs along x + Σ_i (dx/dθ_i) ε_i with θ_i + ε_i: slot i is d/dθ_i in total.
+  for (Eigen::Index r = 0; r < x.size(); ++r) {
+    for (int i = 0; i < k; ++i) xj(r).v[i] = out.unknowns(r, i);
+  }
+  auto gradient = [k](const ParameterJet& v) {
+    Eigen::RowVectorXd g(k);
+    for (int i = 0; i < k; ++i) g(i) = v.v[i];
+    return g;
+  };
+  const Layout& l = by_parameter->layout();
+  const Eigen::Matrix<ParameterJet, 5, 1> ring = by_parameter->Ring(xj);
+  const ParameterJet cage_speed = xj(l.Cage());
+  const int balls = l.balls;
+  out.inner_spin.resize(balls, k);
+  out.inner_roll.resize(balls, k);
+  out.outer_spin.resize(balls, k);
+  out.outer_roll.resize(balls, k);
+  ParameterJet power(0.0), inner_angle(0.0), outer_angle(0.0);
+  for (int j = 0; j < balls; ++j) {
+    const BallTerms<ParameterJet> t =
+        by_parameter->Ball<ParameterJet>(j, ring.data(), xj.data() + l.Ball(j), cage_speed);
+    power += t.inner.power_loss + t.outer.power_loss +
+             QuasiStaticProblem::DragPower(t, xj(l.Ball(j) + 1));
+    inner_angle += t.inner.contact_angle / static_cast<double>(balls);
+    outer_angle += t.outer.contact_angle / static_cast<double>(balls);
+    out.inner_spin.row(j) = gradient(t.inner.spin);
+    out.inner_roll.row(j) = gradient(t.inner.roll);
+    out.outer_spin.row(j) = gradient(t.outer.spin);
+    out.outer_roll.row(j) = gradient(t.outer.roll);
+  }
+  if (options.cage_drag) power += by_parameter->CagePower(cage_speed);
+  const OperatingConditions& op = model.input().operating;
+  const double relative_speed = std::fabs(op.inner_speed - op.outer_speed);
+  out.cage_speed = gradient(cage_speed);
+  out.power_loss = gradient(power);
+  out.torque = relative_speed > 0.0 ? Eigen::RowVectorXd(out.power_loss / relative_speed)
+                                    : Eigen::RowVectorXd::Zero(k);
+  out.inner_contact_angle = gradient(inner_angle);
+  out.outer_contact_angle = gradient(outer_angle);
+  return out;
 }
 
 }  // namespace rebdyn

@@ -36,6 +36,7 @@
 #include <vector>
 
 #include "src/interactions/ball_race.h"
+#include "src/lubrication/traction_parameters.h"
 #include "src/model/bearing_model.h"
 #include "src/numerics/newton_solver.h"
 
@@ -135,5 +136,48 @@ std::unique_ptr<NonlinearSystem> MakeQuasiStaticSystem(const BearingModel& model
                                                        SpeedHypothesis hypothesis,
                                                        double speed_fraction,
                                                        Eigen::VectorXd* start);
+
+// Newton (KINSOL) from a solved equilibrium `start` (same hypothesis, ball count) on `model`,
+// which may differ from start's in its lubricant or operating point: no continuation, so only
+// for small changes (traction parameters, a neighbouring speed or load). Throws SolverError
+// when Newton fails.
+QuasiStaticSolution ResolveQuasiStatic(const BearingModel& model, const QuasiStaticOptions& options,
+                                       const QuasiStaticSolution& start);
+
+// dy/dp = −A⁻¹ B, the implicit-function theorem for A dy + B dp = 0 (A the Jacobian of the
+// equilibrium in its unknowns y, B in the parameters p), by full-pivot LU. Shared by the
+// bearing stiffness (stiffness.h) and the traction-parameter sensitivity. Throws SolverError
+// naming `what` when A is singular.
+Eigen::MatrixXd ImplicitFunctionDerivative(const Eigen::MatrixXd& unknowns_jacobian,
+                                           const Eigen::MatrixXd& parameter_jacobian,
+                                           const std::string& what);
+
+// Derivatives of a traction-hypothesis solution in the lubricant's traction parameters θ (the
+// keys of law.parameters(), units of traction_parameters.h). The solve's equations F(x; θ) = 0
+// (x: the ring coordinates the loads balance, per ball x_j, r_j, ω_b, Q_cj, and the cage speed)
+// give, by the implicit-function theorem,
+//   dx/dθ = −F_x⁻¹ F_θ,
+// F_x the solver's own AutoDiff Jacobian and F_θ the traction integrals' exact derivative in θ
+// (BallRaceConstants::parameter_law: Jets in θ through the kernel's quadrature,
+// TractionParameterJacobian). An output g(x; θ) then has dg/dθ = g_x dx/dθ + g_θ, both from
+// one Jet evaluation along (dx/dθ_i, e_i). Each gradient is a row of k entries,
+// [output unit per parameter unit].
+struct TractionSensitivity {
+  std::vector<std::string> parameters;  // θ keys
+  Eigen::MatrixXd unknowns;             // dx/dθ [n × k]
+  Eigen::RowVectorXd cage_speed;        // dω_c/dθ [rad/s]
+  Eigen::RowVectorXd power_loss;        // of QuasiStaticSolution::power_loss [W]
+  Eigen::RowVectorXd torque;            // [N m]
+  Eigen::RowVectorXd inner_contact_angle;  // of the mean over the balls [rad]
+  Eigen::RowVectorXd outer_contact_angle;  // [rad]
+  // Per ball [Z × k]: spin ω_s and roll ω_roll of each contact (BallRaceContact) [rad/s].
+  Eigen::MatrixXd inner_spin, inner_roll, outer_spin, outer_roll;
+};
+// Throws std::invalid_argument unless the solution uses the traction hypothesis and 1..6
+// parameters, SolverError when F_x is singular.
+TractionSensitivity QuasiStaticTractionSensitivity(const BearingModel& model,
+                                                   const QuasiStaticOptions& options,
+                                                   const QuasiStaticSolution& solution,
+                                                   const TractionParameterLaw& law);
 
 }  // namespace rebdyn

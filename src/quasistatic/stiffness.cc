@@ -1,9 +1,5 @@
 #include "src/quasistatic/stiffness.h"
 
-#include <Eigen/LU>
-#include <sstream>
-
-#include "src/base/errors.h"
 #include "src/quasistatic/analysis.h"
 
 namespace rebdyn {
@@ -11,16 +7,9 @@ namespace rebdyn {
 RingStiffnessMatrix BearingStiffness(const BearingModel& model, const QuasiStaticOptions& options,
                                      const QuasiStaticSolution& solution) {
   const EquilibriumJacobian j = QuasiStaticEquilibriumJacobian(model, options, solution);
-  const Eigen::FullPivLU<Eigen::MatrixXd> lu(j.internal_internal);
-  if (!lu.isInvertible()) {
-    std::ostringstream msg;
-    msg << "bearing stiffness: the ball equilibrium Jacobian G_b (" << lu.rows() << " x "
-        << lu.cols() << ") is singular (rank " << lu.rank()
-        << "); a ball is free of both races or the cage speed is undetermined";
-    throw SolverError(msg.str());
-  }
   // db/dq = −G_b⁻¹ G_q: K = −(f_q + f_b db/dq).
-  const Eigen::MatrixXd ball_motion = -lu.solve(j.internal_ring);
+  const Eigen::MatrixXd ball_motion =
+      ImplicitFunctionDerivative(j.internal_internal, j.internal_ring, "bearing stiffness");
   return -(j.load_ring + j.load_internal * ball_motion);
 }
 

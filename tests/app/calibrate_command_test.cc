@@ -130,6 +130,17 @@ TEST(CalibrateCommand, LubricantModelFileReadsBackAndReproducesTheFittedCurve) {
   EXPECT_NEAR(read.code3.traction_viscosity / truth.traction_viscosity, 1.0, 0.1);
   EXPECT_NEAR(read.code3.pressure_coefficient / truth.pressure_coefficient, 1.0, 0.02);
   EXPECT_DOUBLE_EQ(read.code3.reference_speed, 22.86);
+  // The fit's covariance in the file's parameters (quasistatic --traction-uncertainty reads it).
+  ASSERT_TRUE(read.traction_covariance.has_value());
+  EXPECT_EQ(read.traction_covariance->parameters,
+            (std::vector<std::string>{"viscosity", "pressure_coefficient",
+                                      "temperature_coefficient", "speed_exponent"}));
+  const double relative_error =
+      std::sqrt(read.traction_covariance->matrix(0, 0)) / read.code3.traction_viscosity;
+  EXPECT_GT(relative_error, 1e-4);
+  EXPECT_LT(relative_error, 0.1);
+  EXPECT_NE(read.traction_covariance->source.find("rebdyn calibrate --model lubricant"),
+            std::string::npos);
   EXPECT_EQ(ExpectCurveReproduced(dir / "fit_curves.csv", read, 2), 100);
   EXPECT_EQ(ReadCsv(dir / "fit_points.csv").size(), 100u);
 }
