@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
@@ -117,37 +118,54 @@ class BearingResiduals : public ceres::CostFunction {
     std::vector<double> theta(k);
     for (int i = 0; i < k; ++i) theta[i] = scale_(i) * parameters[0][i];
     BearingCalibration& cal = *calibration_;
-    const Lubricant lub = WithParameters(cal.case_.lubricant, *keys_, theta);
-    try {
-      lub.Validate();
-    } catch (const std::invalid_argument&) {
-      return false;  // outside the law's domain: Ceres shortens the step
+    const bool want_jacobian = jacobians != nullptr && jacobians[0] != nullptr;
+    // Ceres asks for the residuals of a step, then (accepted) for the Jacobian at the same θ:
+    // the solutions (and sensitivities) at the last θ are kept and reused.
+    if (theta != solved_theta_) {
+      const Lubricant lub = WithParameters(cal.case_.lubricant, *keys_, theta);
+      try {
+        lub.Validate();
+      } catch (const std::invalid_argument&) {
+        return false;  // outside the law's domain: Ceres shortens the step
+      }
+      for (size_t i = 0; i < measured_->size(); ++i) {
+        BearingCase at = CaseAtMeasurement(cal.case_, cal.points_[i]);
+        at.lubricant = lub;
+        const BearingModel model(at, QuasiStaticModelOptions(at));
+        try {
+          cal.warm_[i] = ResolveQuasiStatic(model, cal.options_, cal.warm_[i]);
+        } catch (const SolverError&) {
+          try {
+            cal.warm_[i] = SolveQuasiStatic(model, cal.options_);
+          } catch (const SolverError&) {
+            solved_theta_.clear();
+            return false;
+          }
+        }
+      }
+      solved_theta_ = theta;
+      sensitivities_.clear();
+    }
+    if (want_jacobian && sensitivities_.empty()) {
+      const Lubricant lub = WithParameters(cal.case_.lubricant, *keys_, theta);
+      const std::unique_ptr<TractionParameterLaw> law = MakeTractionParameterLaw(lub, *keys_);
+      for (size_t i = 0; i < measured_->size(); ++i) {
+        BearingCase at = CaseAtMeasurement(cal.case_, cal.points_[i]);
+        at.lubricant = lub;
+        const BearingModel model(at, QuasiStaticModelOptions(at));
+        sensitivities_.push_back(
+            QuasiStaticTractionSensitivity(model, cal.options_, cal.warm_[i], *law));
+      }
     }
     int row = 0;
     for (size_t i = 0; i < measured_->size(); ++i) {
       const BearingMeasurement& m = (*measured_)[i];
-      BearingCase at = CaseAtMeasurement(cal.case_, cal.points_[i]);
-      at.lubricant = lub;
-      const BearingModel model(at, QuasiStaticModelOptions(at));
-      try {
-        cal.warm_[i] = ResolveQuasiStatic(model, cal.options_, cal.warm_[i]);
-      } catch (const SolverError&) {
-        try {
-          cal.warm_[i] = SolveQuasiStatic(model, cal.options_);
-        } catch (const SolverError&) {
-          return false;
-        }
-      }
       const QuasiStaticSolution& s = cal.warm_[i];
-      std::optional<TractionSensitivity> d;
-      if (jacobians != nullptr && jacobians[0] != nullptr) {
-        const std::unique_ptr<TractionParameterLaw> law = MakeTractionParameterLaw(lub, *keys_);
-        d = QuasiStaticTractionSensitivity(model, cal.options_, s, *law);
-      }
+      const TractionSensitivity* d = want_jacobian ? &sensitivities_[i] : nullptr;
       auto add = [&](double predicted, double observed, double sigma,
                      const Eigen::RowVectorXd* gradient) {
         residuals[row] = (predicted - observed) / sigma;
-        if (d) {
+        if (d != nullptr) {
           for (int j = 0; j < k; ++j) {
             jacobians[0][row * k + j] = (*gradient)(j) * scale_(j) / sigma;
           }
@@ -168,6 +186,8 @@ class BearingResiduals : public ceres::CostFunction {
   const std::vector<BearingMeasurement>* measured_;
   const std::vector<std::string>* keys_;
   Eigen::VectorXd scale_;
+  mutable std::vector<double> solved_theta_;                  // θ of calibration_->warm_
+  mutable std::vector<TractionSensitivity> sensitivities_;  // at solved_theta_, when asked
 };
 
 BearingFitResult BearingCalibration::Fit(const std::vector<BearingMeasurement>& measured,
@@ -215,8 +235,11 @@ BearingFitResult BearingCalibration::Fit(const std::vector<BearingMeasurement>& 
   ceres::Solver::Options solver;
   solver.linear_solver_type = ceres::DENSE_QR;
   solver.max_num_iterations = options.max_iterations;
-  solver.function_tolerance = 1e-12;
-  solver.parameter_tolerance = 1e-10;
+  // Stops when a step changes x = θ/θ_start by < 1e-7 (relative) or the cost by < 1e-10
+  // (relative): far below any standard error the measurements can give (a 1 % standard error
+  // is 1e5 times larger).
+  solver.function_tolerance = 1e-10;
+  solver.parameter_tolerance = 1e-7;
   solver.gradient_tolerance = 1e-14;
   ceres::Solver::Summary summary;
   ceres::Solve(solver, &problem, &summary);

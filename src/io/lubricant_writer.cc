@@ -4,6 +4,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 #include <stdexcept>
 
@@ -154,8 +155,8 @@ std::string FormatLubricantYaml(const Lubricant& lub, const std::vector<std::str
         row << (j > 0 ? ", " : "") << RoundTrip(c.matrix(i, j));
       }
       row << "]";
-      comment << c.parameters[i] << ": standard error "
-              << RoundTrip(std::sqrt(c.matrix(i, i))) << " "
+      comment << c.parameters[i] << ": standard error " << std::setprecision(3)
+              << std::sqrt(c.matrix(i, i)) << " "
               << TractionParameter(lub.traction_model, c.parameters[i]).unit;
       y.Line(6, row.str(), comment.str());
     }

@@ -834,11 +834,14 @@ RingVector RingLoadAtDisplacement(const BearingModel& model, const QuasiStaticOp
 Eigen::MatrixXd ImplicitFunctionDerivative(const Eigen::MatrixXd& unknowns_jacobian,
                                            const Eigen::MatrixXd& parameter_jacobian,
                                            const std::string& what) {
-  const Eigen::FullPivLU<Eigen::MatrixXd> lu(unknowns_jacobian);
-  if (!lu.isInvertible()) {
+  // Partial pivoting (3-4 times faster than full pivoting at these sizes), singular when
+  // LAPACK's reciprocal condition estimate is below 1e-14 (Eigen's rcond()).
+  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(unknowns_jacobian);
+  const double rcond = lu.rcond();
+  if (!(rcond > 1e-14)) {
     std::ostringstream msg;
     msg << what << ": the Jacobian of the equilibrium in its unknowns (" << lu.rows() << " x "
-        << lu.cols() << ") is singular (rank " << lu.rank()
+        << lu.cols() << ") is singular (reciprocal condition " << rcond
         << "); a ball is free of both races or the cage speed is undetermined";
     throw SolverError(msg.str());
   }

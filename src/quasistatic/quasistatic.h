@@ -145,7 +145,7 @@ QuasiStaticSolution ResolveQuasiStatic(const BearingModel& model, const QuasiSta
                                        const QuasiStaticSolution& start);
 
 // dy/dp = −A⁻¹ B, the implicit-function theorem for A dy + B dp = 0 (A the Jacobian of the
-// equilibrium in its unknowns y, B in the parameters p), by full-pivot LU. Shared by the
+// equilibrium in its unknowns y, B in the parameters p), by partial-pivot LU. Shared by the
 // bearing stiffness (stiffness.h) and the traction-parameter sensitivity. Throws SolverError
 // naming `what` when A is singular.
 Eigen::MatrixXd ImplicitFunctionDerivative(const Eigen::MatrixXd& unknowns_jacobian,

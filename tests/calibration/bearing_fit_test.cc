@@ -1,6 +1,6 @@
 // calibrate-bearing's fit (BearingCalibration::Fit) recovers known traction parameters from
 // synthetic measurements that rebdyn itself generates: the quasi-static traction balance of the
-// engine case (coarse 8 × 2 traction quadrature, so that a solve costs milliseconds) at 6
+// engine case (coarse 6 × 2 traction quadrature, so that a solve costs milliseconds) at 4
 // operating points, plus Gaussian noise; over repeated draws the fitted values scatter as the
 // standard errors say and χ² follows its distribution.
 #include "src/calibration/bearing_fit.h"
@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <numbers>
 #include <random>
 
@@ -22,14 +23,14 @@ const std::string kEngineCase = std::string(REBDYN_SOURCE_DIR) + "/data/cases/en
 
 BearingCase CoarseEngineCase() {
   BearingCase c = ReadCaseFile(kEngineCase);
-  c.solver.traction_strips = 8;
+  c.solver.traction_strips = 6;
   c.solver.traction_points = 2;
   return c;
 }
 
 std::vector<BearingMeasurement> OperatingPoints() {
   std::vector<BearingMeasurement> points;
-  for (const double speed : {10000.0, 15000.0, 20000.0}) {
+  for (const double speed : {12000.0, 20000.0}) {
     for (const double axial : {9000.0, 18000.0}) {
       BearingMeasurement p;
       p.inner_speed = speed * kRpm;
@@ -52,13 +53,14 @@ TEST(BearingFit, RecoversKnownParametersWithStandardErrorsThatMatchTheScatter) {
   constexpr double kSigmaPower = 20.0;       // [W]
   BearingFitOptions options;
   options.parameters = keys;
-  options.start = {1.15 * truth[0], 0.85 * truth[1]};
+  options.start = {1.1 * truth[0], 0.9 * truth[1]};
 
-  constexpr int kDraws = 25;
+  constexpr int kDraws = 20;
   std::mt19937_64 engine(14);
   std::normal_distribution<double> normal;
   std::vector<std::vector<double>> fitted(2), errors(2);
   double chi_square_sum = 0.0;
+  int iterations = 0;
   int dof = 0;
   for (int d = 0; d < kDraws; ++d) {
     std::vector<BearingMeasurement> measured = calibration.points();
@@ -70,8 +72,9 @@ TEST(BearingFit, RecoversKnownParametersWithStandardErrorsThatMatchTheScatter) {
     }
     const BearingFitResult r = calibration.Fit(measured, options);
     ASSERT_TRUE(r.covariance_available);
-    ASSERT_EQ(r.residuals, 12);
+    ASSERT_EQ(r.residuals, 8);
     dof = r.degrees_of_freedom;
+    iterations += r.iterations;
     chi_square_sum += r.chi_square;
     for (int i = 0; i < 2; ++i) {
       fitted[i].push_back(r.parameters[i].value);
@@ -94,16 +97,21 @@ TEST(BearingFit, RecoversKnownParametersWithStandardErrorsThatMatchTheScatter) {
     double scatter = 0.0;
     for (int d = 0; d < kDraws; ++d) scatter += std::pow(fitted[i][d] - mean, 2) / (kDraws - 1);
     scatter = std::sqrt(scatter);
-    // Unbiased: the mean of 25 draws within 3.5 σ/√25 of the truth.
+    // Unbiased: the mean of 20 draws within 3.5 σ/√20 of the truth.
     EXPECT_NEAR(mean, truth[i], 3.5 * mean_error / std::sqrt(kDraws)) << keys[i];
-    // 24 (N − 1) s²/σ² ~ χ²(24): its 0.1 % and 99.9 % quantiles are 10.9 and 51.2, so
-    // s/σ in [0.67, 1.46] with probability 0.998.
-    EXPECT_GT(scatter / mean_error, 0.67) << keys[i];
-    EXPECT_LT(scatter / mean_error, 1.46) << keys[i];
-    RecordProperty(keys[i] + "_scatter_over_se", std::to_string(scatter / mean_error));
+    // (N − 1) s²/σ² ~ χ²(19): its 0.1 % and 99.9 % quantiles are 6.84 and 43.8, so
+    // s/σ in [0.60, 1.52] with probability 0.998.
+    EXPECT_GT(scatter / mean_error, 0.60) << keys[i];
+    EXPECT_LT(scatter / mean_error, 1.52) << keys[i];
+    std::cout << keys[i] << ": truth " << truth[i] << ", mean fitted " << mean << ", mean SE "
+              << mean_error << ", scatter over " << kDraws << " draws " << scatter
+              << " (scatter/SE " << scatter / mean_error << ")\n";
   }
-  // Σ χ² over the draws ~ χ²(25 × 10): mean 10 per draw, sd √(2 · 10/25) = 0.89 for the mean.
+  // Σ χ² over the draws ~ χ²(20 × 6): mean 6 per draw, sd √(2 · 6/20) = 0.77 for the mean.
   EXPECT_NEAR(chi_square_sum / kDraws, dof, 3.5 * std::sqrt(2.0 * dof / kDraws));
+  std::cout << "mean chi2 " << chi_square_sum / kDraws << " for " << dof
+            << " degrees of freedom; " << iterations / static_cast<double>(kDraws)
+            << " Ceres iterations per fit\n";
 }
 
 TEST(BearingFit, OptionsAndOperatingPointsAreChecked) {

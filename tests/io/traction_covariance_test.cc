@@ -62,7 +62,7 @@ TEST(TractionCovariance, WrittenAndReadBackToTheSameNumbers) {
   EXPECT_EQ(back.source_file, p.string());
   const std::string text = FormatLubricantYaml(lub);
   EXPECT_NE(text.find("units: [\"Pa s\", \"1/K\"]"), std::string::npos) << text;
-  EXPECT_NE(text.find("viscosity: standard error 0.0011111"), std::string::npos) << text;
+  EXPECT_NE(text.find("viscosity: standard error 0.00111 Pa s"), std::string::npos) << text;
 }
 
 TEST(TractionCovariance, BadKeysUnitsSizesAndAsymmetryAreNamed) {
