@@ -79,22 +79,22 @@ BearingCalibration::BearingCalibration(const BearingCase& c,
   }
 }
 
+void BearingCalibration::SolvePoint(size_t i, const Lubricant& lubricant) {
+  BearingCase at = CaseAtMeasurement(case_, points_[i]);
+  at.lubricant = lubricant;
+  const BearingModel model(at, QuasiStaticModelOptions(at));
+  try {
+    warm_[i] = ResolveQuasiStatic(model, options_, warm_[i]);
+  } catch (const SolverError&) {
+    warm_[i] = SolveQuasiStatic(model, options_);  // from rest, when Newton is too far off
+  }
+}
+
 std::vector<QuasiStaticSolution> BearingCalibration::Solve(const std::vector<std::string>& keys,
                                                            const std::vector<double>& values) {
   const Lubricant lub = WithParameters(case_.lubricant, keys, values);
-  std::vector<QuasiStaticSolution> out;
-  for (size_t i = 0; i < points_.size(); ++i) {
-    BearingCase at = CaseAtMeasurement(case_, points_[i]);
-    at.lubricant = lub;
-    const BearingModel model(at, QuasiStaticModelOptions(at));
-    try {
-      warm_[i] = ResolveQuasiStatic(model, options_, warm_[i]);
-    } catch (const SolverError&) {
-      warm_[i] = SolveQuasiStatic(model, options_);  // from rest, when Newton is too far off
-    }
-    out.push_back(warm_[i]);
-  }
-  return out;
+  for (size_t i = 0; i < points_.size(); ++i) SolvePoint(i, lub);
+  return warm_;
 }
 
 // r = (y(θ) − y_measured)/σ over every measured quantity of every point, θ = S x; the Jacobian
@@ -129,18 +129,11 @@ class BearingResiduals : public ceres::CostFunction {
         return false;  // outside the law's domain: Ceres shortens the step
       }
       for (size_t i = 0; i < measured_->size(); ++i) {
-        BearingCase at = CaseAtMeasurement(cal.case_, cal.points_[i]);
-        at.lubricant = lub;
-        const BearingModel model(at, QuasiStaticModelOptions(at));
         try {
-          cal.warm_[i] = ResolveQuasiStatic(model, cal.options_, cal.warm_[i]);
+          cal.SolvePoint(i, lub);
         } catch (const SolverError&) {
-          try {
-            cal.warm_[i] = SolveQuasiStatic(model, cal.options_);
-          } catch (const SolverError&) {
-            solved_theta_.clear();
-            return false;
-          }
+          solved_theta_.clear();
+          return false;  // Ceres shortens the step
         }
       }
       solved_theta_ = theta;
@@ -264,14 +257,14 @@ BearingFitResult BearingCalibration::Fit(const std::vector<BearingMeasurement>& 
   }
   for (const double v : rvec) r.chi_square += v * v;
 
+  // Full rank required (null_space_rank 0): a direction the data do not fix gives no
+  // covariance, and NaN standard errors that say so.
   ceres::Covariance::Options co;
   co.algorithm_type = ceres::DENSE_SVD;
-  co.null_space_rank = -1;
-  co.min_reciprocal_condition_number = 1e-14;
-  ceres::Covariance covariance(co);
-  std::vector<std::pair<const double*, const double*>> blocks = {{x.data(), x.data()}};
-  Eigen::MatrixXd cx = Eigen::MatrixXd::Constant(k, k, std::numeric_limits<double>::quiet_NaN());
   co.null_space_rank = 0;
+  co.min_reciprocal_condition_number = 1e-14;
+  const std::vector<std::pair<const double*, const double*>> blocks = {{x.data(), x.data()}};
+  Eigen::MatrixXd cx = Eigen::MatrixXd::Constant(k, k, std::numeric_limits<double>::quiet_NaN());
   ceres::Covariance full_rank(co);
   r.covariance_available = full_rank.Compute(blocks, &problem);
   if (r.covariance_available) {
@@ -291,7 +284,6 @@ BearingFitResult BearingCalibration::Fit(const std::vector<BearingMeasurement>& 
     p.standard_error = sd(i);
     r.parameters.push_back(p);
   }
-  int row = 0;
   for (size_t i = 0; i < measured.size(); ++i) {
     const BearingMeasurement& m = measured[i];
     const QuasiStaticSolution& s = warm_[i];
@@ -301,7 +293,6 @@ BearingFitResult BearingCalibration::Fit(const std::vector<BearingMeasurement>& 
     if (m.power_loss) {
       r.rows.push_back({m.line, "power_loss_W", *m.power_loss, s.power_loss, *m.power_loss_sigma});
     }
-    row += 1;
   }
   r.lubricant = WithParameters(case_.lubricant, keys, theta);
   r.lubricant.source_file.clear();

@@ -92,6 +92,9 @@ class BearingCalibration {
 
  private:
   friend class BearingResiduals;
+  // warm_[i] re-solved with `lubricant` (Newton from warm_[i], else from rest). Throws
+  // SolverError when both fail.
+  void SolvePoint(size_t i, const Lubricant& lubricant);
   BearingCase case_;
   std::vector<BearingMeasurement> points_;
   QuasiStaticOptions options_;

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
+#include <iostream>
 #include <random>
 
 #include "src/calibration/traction_parameter_law.h"
@@ -64,6 +65,7 @@ TEST(TractionSensitivity, MatchesCentralDifferencesOfReSolvedEquilibria) {
   const auto law = MakeTractionParameterLaw(c.lubricant, kCode3Keys);
   const TractionSensitivity s = QuasiStaticTractionSensitivity(model, options, solution, *law);
   const Eigen::MatrixXd exact = Gradients(s);
+  double worst = 0.0;  // largest |exact − difference| per output's largest gradient entry
   for (size_t i = 0; i < kCode3Keys.size(); ++i) {
     const double theta = TractionParameterValue(c.lubricant, kCode3Keys[i]);
     const double h = 1e-4 * std::fabs(theta);
@@ -80,9 +82,13 @@ TEST(TractionSensitivity, MatchesCentralDifferencesOfReSolvedEquilibria) {
       EXPECT_NEAR(exact(o, i), difference(o), 2e-4 * std::fabs(difference(o)) +
                                                   1e-6 * exact.row(o).cwiseAbs().maxCoeff())
           << kCode3Keys[i] << " output " << o;
+      worst = std::max(worst, std::fabs(exact(o, i) - difference(o)) /
+                                  exact.row(o).cwiseAbs().maxCoeff());
     }
     EXPECT_GT(std::fabs(exact(0, i)), 0.0) << kCode3Keys[i];
   }
+  std::cout << "largest difference exact vs central differences: " << worst
+            << " of the output's largest gradient entry\n";
 }
 
 TEST(TractionUncertainty, LinearisedCovarianceMatchesSampling) {
@@ -144,6 +150,8 @@ TEST(TractionUncertainty, LinearisedCovarianceMatchesSampling) {
     EXPECT_GT(ratio, 0.43) << "output " << o;
     EXPECT_LT(ratio, 1.85) << "output " << o;
     EXPECT_NEAR(sampled(o, o) / through_draws(o, o), 1.0, 0.05) << "output " << o;
+    std::cout << "output " << o << ": sampled/linearised variance " << ratio
+              << ", sampled/through the draws " << sampled(o, o) / through_draws(o, o) << "\n";
   }
   // Correlation of cage speed with power loss: linearised vs sampled (through the draws).
   const double r_sampled = sampled(0, 1) / std::sqrt(sampled(0, 0) * sampled(1, 1));
