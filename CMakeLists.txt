@@ -13,6 +13,9 @@ option(REBDYN_WERROR "Treat warnings as errors (CI builds)" OFF)
 option(REBDYN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(REBDYN_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(REBDYN_BUILD_PYTHON "Build the Python module rebdyn (pybind11, python/)" ON)
+# scripts/sanitize-and-fuzz.sh (CI, after the README's test command): one clang build with both.
+option(REBDYN_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(REBDYN_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang only; implies REBDYN_SANITIZE)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 
@@ -33,6 +36,24 @@ pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 find_package(MPI REQUIRED COMPONENTS C)
 
 include(RebdynTargets)
+
+# Every UBSan report aborts (-fno-sanitize-recover), so that a report fails the test or the fuzz
+# run like a crash; ASan's leak check is on by default. With REBDYN_FUZZ every object gets
+# libFuzzer's coverage instrumentation (fuzzer-no-link; harmless in the unit tests, whose
+# sanitizer runtime provides the callbacks), so that one build serves the tests and the harnesses.
+if(REBDYN_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "REBDYN_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14 "
+                      "-DCMAKE_C_COMPILER=clang-14")
+endif()
+if(REBDYN_SANITIZE OR REBDYN_FUZZ)
+  set(REBDYN_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all
+                             -fno-omit-frame-pointer)
+  add_compile_options(${REBDYN_SANITIZER_FLAGS})
+  add_link_options(${REBDYN_SANITIZER_FLAGS})
+endif()
+if(REBDYN_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 # The Python module links the static libraries into a shared object: position-independent code.
 if(REBDYN_BUILD_PYTHON)

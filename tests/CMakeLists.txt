@@ -4,3 +4,7 @@ foreach(dir base geometry contact lubrication interactions quasistatic numerics 
 endforeach()
 # Not a target's folder: the installed package, tested from outside the build.
 add_subdirectory(install)
+# libFuzzer harnesses of the readers (clang, -DREBDYN_FUZZ=ON; scripts/sanitize-and-fuzz.sh).
+if(REBDYN_FUZZ)
+  add_subdirectory(fuzz)
+endif()

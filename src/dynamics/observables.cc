@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "src/interactions/drag.h"
+
 namespace rebdyn {
 
 BearingObservables ObserveBearing(const BearingSystem& system, double tau, const double* y,
@@ -14,7 +16,14 @@ BearingObservables ObserveBearing(const BearingSystem& system, double tau, const
     const BallDynamics<double> d = system.BallDiagnostics(j, tau, y, positions);
     const BallState<double> b =
         system.Ball(j, y + l.Ball(j), tau, positions ? &(*positions)[j] : nullptr);
-    const double drag = d.drag * std::fabs(b.radial * b.orbit_rate);
+    // The drag force's power and the churning moment's: −C ω_b dissipates C |ω_b|² (ω_b absolute,
+    // the mixture at rest; drag.h), counted with the drag as in the quasi-static drag_power_loss.
+    const double churning =
+        system.options().ball_drag
+            ? BallChurningCoefficient(m.ball_diameter(), m.input().lubrication.drag.viscosity) *
+                  BallKinematics(b).angular_velocity.squaredNorm()
+            : 0.0;
+    const double drag = d.drag * std::fabs(b.radial * b.orbit_rate) + churning;
     o.power_loss += d.inner.power_loss + d.outer.power_loss + d.pocket.power_loss + drag;
     o.power_by_interaction[0] += d.inner.power_loss + d.outer.power_loss;
     o.power_by_interaction[1] += d.pocket.power_loss;

@@ -461,14 +461,26 @@ BearingCase ReadCase(const std::optional<YAML::Node>& root, const std::string& p
 
 }  // namespace
 
-Lubricant ReadLubricantFile(const std::string& path) {
-  ProblemList problems(path);
+namespace {
+
+Lubricant ReadLubricant(const std::optional<YAML::Node>& root, ProblemList& problems) {
   Lubricant lub;
-  const auto root = LoadYamlFile(path, &problems);
   if (!root) throw InputError(problems.problems());
   ReadLubricantMap(MapReader(*root, "", &problems), &lub);
   if (!problems.empty()) throw InputError(problems.problems());
   return lub;
+}
+
+}  // namespace
+
+Lubricant ReadLubricantFile(const std::string& path) {
+  ProblemList problems(path);
+  return ReadLubricant(LoadYamlFile(path, &problems), problems);
+}
+
+Lubricant ReadLubricantText(const std::string& text, const std::string& path) {
+  ProblemList problems(path);
+  return ReadLubricant(LoadYamlText(text, &problems), problems);
 }
 
 bool IsLubricantFilePath(const std::string& name) {

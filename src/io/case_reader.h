@@ -31,5 +31,7 @@ bool IsLubricantFilePath(const std::string& name);
 
 // Reads and validates a lubricant file. Throws InputError.
 Lubricant ReadLubricantFile(const std::string& path);
+// The same for a lubricant given as YAML text; `path` names it in messages. Throws InputError.
+Lubricant ReadLubricantText(const std::string& text, const std::string& path);
 
 }  // namespace rebdyn

@@ -162,12 +162,16 @@ Checkpoint ReadCheckpoint(const std::filesystem::path& path) {
   if (!in) throw InputError({path.string() + ": no checkpoint to resume from"});
   std::stringstream text;
   text << in.rdbuf();
+  return ParseCheckpoint(text.str(), path);
+}
+
+Checkpoint ParseCheckpoint(const std::string& text, const std::filesystem::path& path) {
   json j;
   try {
-    j = json::parse(text.str());
+    j = json::parse(text);
   } catch (const json::parse_error& e) {
     ThrowProblems(path, {"not a complete checkpoint: the JSON stops or breaks at " +
-                         ParseStop(text.str(), e.byte) + " (a truncated or edited file)"});
+                         ParseStop(text, e.byte) + " (a truncated or edited file)"});
   }
   if (!j.is_object() || !j.contains("schema")) {
     ThrowProblems(path, {"schema: missing, expected \"" + std::string(kSchema) +

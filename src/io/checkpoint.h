@@ -81,6 +81,8 @@ void WriteCheckpoint(const Checkpoint& c, const std::filesystem::path& path);
 // other length than state_size, workspace of other length than workspace_size, rows != k_next,
 // statistics.rows != rows.
 Checkpoint ReadCheckpoint(const std::filesystem::path& path);
+// The same checks on a checkpoint's text; `path` names it in messages.
+Checkpoint ParseCheckpoint(const std::string& text, const std::filesystem::path& path);
 
 // One message per field of `found` that differs from `expected`:
 // "<key> = <found>, this run's is <expected>".

@@ -46,6 +46,34 @@ TEST_P(ResumeTest, ResumedRunIsBitIdenticalToAnUninterruptedOne) {
   ExpectIdentical(dir / "a", dir / "b");
   EXPECT_EQ(ReadText(dir / "a" / "checkpoint.json"), ReadText(dir / "b" / "checkpoint.json"));
   ExpectSameSummary(dir / "a", dir / "b");
+  // The running statistics continue from the checkpoint: the resumed run's maxima and mean cage
+  // speed are those of its whole time series, and the largest land force comes before the
+  // checkpoint (rev 2; the largest pocket force after it), so that a resume that dropped the
+  // land force's running maximum would be seen here and above.
+  const rebdyn::TimeSeriesData d = rebdyn::ReadTimeSeries(dir / "b" / rebdyn::kTimeSeriesFileName);
+  const nlohmann::json summary = nlohmann::json::parse(ReadText(dir / "b" / "summary.json"));
+  const auto& land = d.Channel("cage_land/normal_force");
+  const auto& pocket = d.Channel("ball_cage/normal_force");
+  const auto& cage = d.Channel("cage/angular_velocity_x");
+  const double t_checkpoint = 2.0 * 60.0 / 20000.0;  // 2 revs at 20 000 rpm [s]
+  double land_max = 0, land_max_before = 0, pocket_max = 0, cage_sum = 0;
+  for (std::int64_t i = 0; i < d.rows(); ++i) {
+    const bool before = d.time[i] <= t_checkpoint * (1 + 1e-9);
+    for (int k = 0; k < land.channel.width(); ++k) {
+      land_max = std::max(land_max, land.at(i, k));
+      if (before) land_max_before = std::max(land_max_before, land.at(i, k));
+    }
+    for (int k = 0; k < pocket.channel.width(); ++k) {
+      pocket_max = std::max(pocket_max, std::fabs(pocket.at(i, k)));
+    }
+    cage_sum += cage.at(i);
+  }
+  EXPECT_EQ(summary.at("max_cage_land_force_N").get<double>(), land_max);
+  EXPECT_EQ(summary.at("max_ball_cage_force_N").get<double>(), pocket_max);
+  EXPECT_EQ(land_max_before, land_max);
+  // Summed in the same order as the run's running sum: equal to rounding of the division.
+  const double mean_rpm = cage_sum / static_cast<double>(d.rows()) * 30.0 / M_PI;
+  EXPECT_NEAR(summary.at("mean_cage_speed_rpm").get<double>(), mean_rpm, 1e-12 * mean_rpm);
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryFormulation, ResumeTest,
@@ -72,6 +100,70 @@ TEST_P(ResumeTest, OutputsDoNotDependOnTheThreadCount) {
     EXPECT_EQ(ReadText(dir / "1" / "checkpoint.json"), ReadText(dir / threads / "checkpoint.json"));
   }
   EXPECT_NE(ReadText(dir / "3" / "run.log").find("threads: 3"), std::string::npos);
+}
+
+// The power the drag of the balls and the lands dissipate in a dynamic run, row by row from the
+// time series, against the laws written out here (textbook forms; the same laws as the quasi-
+// static check in tests/quasistatic/closed_forms_test.cc): per ball Schiller–Naumann drag in
+// Newton's regime (Re ≈ 1800), F_d v with F_d = ½ ρ_e 0.44 (π D²/4) v² at v = ω_cage d_m/2, plus
+// the churning 8π η_e (D/2)³ |ω_b|²; per land Petroff's 2π η R³ L Δω²/C over √(1 − ε²) (Ocvirk
+// film, ε = (C − h_min)/C from cage_land/min_film), Δω = ω_inner − ω_cage, in every row where
+// both lands' ε < 0.9 (no soft clip, no metal friction), and at least the centred Petroff power in
+// every row. Measured: drag + churning within 5.2e-4 over revolution 2 (asserted 5e-3: the
+// balls' orbital speed is the cage's only on average, their radius d_m/2 only to 1e-4), the lands
+// to 4e-16 in the 20 of 51 rows with both lands below ε = 0.9 (asserted 1e-6). Doubling the ball
+// drag moves the first by 95 %, removing the land drag zeroes the second. (This test found that
+// the run's power loss left out the balls' churning, 4 % of the drag: observables.cc.)
+TEST(RunCommand, BallAndLandDragPowerAreTheirLawsRowByRow) {
+  const fs::path dir = FastCase();
+  const auto run = RunRebdyn("run " + (dir / "case.yaml").string() +
+                             " --formulation dae --revs 2 --no-progress --out " +
+                             (dir / "r").string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const rebdyn::TimeSeriesData d = rebdyn::ReadTimeSeries(dir / "r" / rebdyn::kTimeSeriesFileName);
+  const auto& power = d.Channel("bearing/power_loss_by_interaction");  // race, pocket, drag, land
+  const auto& cage = d.Channel("cage/angular_velocity_x");
+  const auto& film = d.Channel("cage_land/min_film");
+  const auto& wx = d.Channel("ball/angular_velocity_x");
+  const auto& wy = d.Channel("ball/angular_velocity_y");
+  const auto& wz = d.Channel("ball/angular_velocity_z");
+  // data/cases/engine_100mm.yaml
+  const double shaft = 20000.0 * 2.0 * M_PI / 60.0, dm = 0.14, ball = 0.01905;
+  const double rho = 10.0, eta_mix = 7.12466e-3, eta_land = 7.12466e-3;
+  const double land_r = 6.4235e-2, land_w = 4.0e-3, land_c = 6.485e-2 - 6.4235e-2;
+  const double churning = 8.0 * M_PI * eta_mix * std::pow(0.5 * ball, 3);
+  double drag_run = 0, drag_law = 0;
+  int exact_rows = 0;
+  for (std::int64_t i = 1; i < d.rows(); ++i) {
+    const double v = cage.at(i) * 0.5 * dm;
+    double drag = 0;
+    for (int j = 0; j < wx.channel.width(); ++j) {
+      drag += 0.5 * rho * 0.44 * (M_PI * ball * ball / 4.0) * v * v * v +
+              churning * (std::pow(wx.at(i, j), 2) + std::pow(wy.at(i, j), 2) +
+                          std::pow(wz.at(i, j), 2));
+    }
+    ASSERT_GT(rho * v * ball / eta_mix, 1200.0);
+    if (d.time[i] > 2.0 * M_PI / shaft) {
+      drag_run += power.at(i, 2);
+      drag_law += drag;
+    }
+    const double dw = shaft - cage.at(i);
+    const double centred = 2.0 * M_PI * eta_land * std::pow(land_r, 3) * land_w * dw * dw / land_c;
+    EXPECT_GE(power.at(i, 3), 2.0 * centred * (1.0 - 1e-9)) << d.time[i];
+    double ocvirk = 0;
+    bool centred_enough = true;
+    for (int l = 0; l < 2; ++l) {
+      const double eps = (land_c - film.at(i, l)) / land_c;
+      centred_enough = centred_enough && eps < 0.9;
+      ocvirk += centred / std::sqrt(1.0 - eps * eps);
+    }
+    if (centred_enough) {
+      ++exact_rows;
+      EXPECT_NEAR(power.at(i, 3), ocvirk, 1e-6 * ocvirk) << d.time[i];
+    }
+  }
+  EXPECT_NEAR(drag_run, drag_law, 5e-3 * drag_law);
+  EXPECT_GE(exact_rows, 10);
 }
 
 // summary.json "steady_state" against the run's own time series, recomputed here from the
