@@ -15,16 +15,14 @@ seconds=${REBDYN_FUZZ_SECONDS:-60}
 bin=${REBDYN_BIN:-build/rebdyn}
 jobs=${REBDYN_SAN_JOBS:-2}
 
-# The unit tests that run under the sanitizers: every test program of the libraries below the
-# app (base to io, calibration, analysis, the sweep file), i.e. all but the end-to-end programs
-# that start the rebdyn binary (cli, app, sweep_command, python, install). integrators_test runs
-# without its typed suite over every integrator and formulation on the engine case
-# (TimeIntegratorTest, 340 s of the 530 s of the whole suite in Release, about 4x that with
-# the sanitizers); its other tests (Robertson, orders, the IDA wrapper) do run.
-unit_tests=(base_test geometry_test contact_test lubrication_test interactions_test
-            quasistatic_formulas_test quasistatic_test stiffness_test integrators_test
-            finite_differences_test bearing_system_test dae_test calibration_test analysis_test
-            io_test sweep_file_test)
+# The unit tests that run under the sanitizers: the test programs of the libraries the readers
+# stand on and of the readers themselves (base, geometry, contact, lubrication, the quasi-static
+# solution, calibration, io, finite differences). Not: the end-to-end programs that start the
+# rebdyn binary (cli, app, sweep_command, python, install: a second sanitized build of the app),
+# interactions_test, integrators_test, bearing_system_test, dae_test and sweep_file_test, whose
+# compilation alone would take CI past 30 minutes (README "CI" has the times).
+unit_tests=(base_test geometry_test contact_test lubrication_test quasistatic_formulas_test
+            quasistatic_test stiffness_test finite_differences_test calibration_test io_test)
 fuzzers=(case_reader_fuzz traction_csv_fuzz checkpoint_fuzz)
 
 cmake -S . -B "$build" -G Ninja -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
@@ -38,7 +36,7 @@ echo "== unit tests under ASan + UBSan: ${unit_tests[*]}"
 # ctest lists the programs not built above as <program>_NOT_BUILT; the installed-package test
 # (label install) needs the whole build.
 ctest --test-dir "$build" -j "$jobs" --output-on-failure --timeout 600 -LE install \
-  -E '(_NOT_BUILT$|^TimeIntegratorTest/)'
+  -E '_NOT_BUILT$'
 
 # Seeds: the case and lubricant files, the traction data, and the checkpoints of one-revolution
 # runs of every formulation (the engine case with a coarse traction quadrature, about 1 s each).

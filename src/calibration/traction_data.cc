@@ -38,8 +38,6 @@ struct ColumnSpec {
   const char* hint;  // added to out-of-range messages
 };
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
 // Ranges wide enough for any traction machine, narrow enough to catch unit slips (MPa or GPa
 // typed as Pa, °C as K, mm/s as m/s, percent as a ratio).
 const std::vector<ColumnSpec>& Columns() {

@@ -820,7 +820,7 @@ TimeSeriesSchema RunOutputSchema(int ball_count, RunChannels* ids) {
   r.power_loss = s.Add(C::Scalar("bearing/power_loss", "W", "bearing power loss"));
   r.power_loss_by_interaction = s.Add(C{"bearing/power_loss_by_interaction",
                                         "W",
-                                        "power loss of the race contacts, pockets, ball drag, lands",
+                                        "power loss of the race contacts, pockets, ball drag and churning, lands",
                                         {"race", "pocket", "drag", "land"}});
   r.load_slip_integral = s.Add(C::Scalar("bearing/load_slip_integral", "N*m",
                                          "cumulative load-slip integral over all contacts"));
