@@ -172,6 +172,18 @@ Checkpoint ParseCheckpoint(const std::string& text, const std::filesystem::path&
   } catch (const json::parse_error& e) {
     ThrowProblems(path, {"not a complete checkpoint: the JSON stops or breaks at " +
                          ParseStop(text, e.byte) + " (a truncated or edited file)"});
+  } catch (const json::out_of_range& e) {
+    // nlohmann's 406, "number overflow parsing '<number>'": a number beyond the doubles (found
+    // by tests/fuzz/checkpoint_fuzz; it escaped as the library's exception).
+    const std::string what = e.what();
+    const size_t open = what.find('\'');
+    const std::string number =
+        open == std::string::npos ? "" : what.substr(open + 1, what.rfind('\'') - open - 1);
+    const size_t at = number.empty() ? std::string::npos : text.find(number);
+    ThrowProblems(path, {"not a checkpoint: the number " + number.substr(0, 40) +
+                         " is beyond the range of a double, at " +
+                         ParseStop(text, at == std::string::npos ? text.size() : at) +
+                         " (an edited file)"});
   }
   if (!j.is_object() || !j.contains("schema")) {
     ThrowProblems(path, {"schema: missing, expected \"" + std::string(kSchema) +

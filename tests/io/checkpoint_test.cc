@@ -190,6 +190,25 @@ TEST(Checkpoint, TruncatedFileNamesTheByteAndTheKey) {
             std::string::npos);
 }
 
+// Found by tests/fuzz/checkpoint_fuzz: a number beyond the range of a double (an edited exponent)
+// escaped json::parse as nlohmann's out_of_range, which ended the resume with the library's text.
+TEST(Checkpoint, ANumberBeyondTheDoublesIsBadInputNamingTheKey) {
+  const fs::path path = TestDir() / kCheckpointFileName;
+  WriteCheckpoint(AtBoundaryOne(), path);
+  std::string text = ReadText(path);
+  const size_t tau = text.find("\"tau\":") + 6;
+  text.insert(tau, "-7.8e3671748565");
+  text.erase(tau + 15, text.find(',', tau + 15) - tau - 15);
+  std::ofstream(path) << text;
+  const std::string error = ErrorOf([&] { ReadCheckpoint(path); });
+  EXPECT_NE(error.find(path.string() + ": not a checkpoint: the number -7.8e3671748565 is beyond "
+                                       "the range of a double"),
+            std::string::npos)
+      << error;
+  EXPECT_NE(error.find("in key \"tau\""), std::string::npos) << error;
+  EXPECT_THROW(ParseCheckpoint("{\"rows\": 1e400}", path), InputError);
+}
+
 TEST(Checkpoint, EveryOwnerFieldThatDiffersIsNamedWithBothValues) {
   const CheckpointOwner run = AtBoundaryOne().owner;
   CheckpointOwner other = run;
