@@ -54,23 +54,32 @@ for f in dae:ida constrained:erk full:bdf; do
   cp "$work/run_${f%%:*}/checkpoint.json" "$work/checkpoint/${f%%:*}.json"
 done
 
-status=0
+# The three harnesses at once (CI has 2 cores; each runs its full time on its share).
+# -timeout: an input that takes 10 s is a hang; -rss_limit_mb: the harnesses need < 200 MB.
+pids=()
 for fuzzer in "${fuzzers[@]}"; do
-  corpus=$work/${fuzzer%%_fuzz}
-  [ "$fuzzer" = case_reader_fuzz ] && corpus=$work/case
-  [ "$fuzzer" = traction_csv_fuzz ] && corpus=$work/traction
-  [ "$fuzzer" = checkpoint_fuzz ] && corpus=$work/checkpoint
+  case $fuzzer in
+    case_reader_fuzz) corpus=$work/case ;;
+    traction_csv_fuzz) corpus=$work/traction ;;
+    checkpoint_fuzz) corpus=$work/checkpoint ;;
+  esac
   echo "== $fuzzer for $seconds s, seeds: $(ls "$corpus" | tr '\n' ' ')"
-  # -timeout: an input that takes 10 s is a hang; -rss_limit_mb: the harness needs < 200 MB.
-  if ! "$build/tests/fuzz/$fuzzer" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-      -print_final_stats=1 -artifact_prefix="$work/artifacts/$fuzzer-" "$corpus" \
-      > "$work/$fuzzer.log" 2>&1; then
+  "$build/tests/fuzz/$fuzzer" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+    -print_final_stats=1 -artifact_prefix="$work/artifacts/$fuzzer-" "$corpus" \
+    > "$work/$fuzzer.log" 2>&1 &
+  pids+=($!)
+done
+status=0
+for i in "${!fuzzers[@]}"; do
+  fuzzer=${fuzzers[$i]}
+  if ! wait "${pids[$i]}"; then
     status=1
+    echo "== $fuzzer FAILED:"
     tail -n 60 "$work/$fuzzer.log"
     for a in "$work/artifacts/$fuzzer"-*; do
       [ -e "$a" ] && { echo "-- input that failed ($a), base64:"; base64 "$a" | head -c 4000; echo; }
     done
   fi
-  grep -E '^(stat::number_of_executed_units|stat::peak_rss_mb|#[0-9]+.*DONE)' "$work/$fuzzer.log" || true
+  echo "== $fuzzer: $(grep -E '^stat::number_of_executed_units' "$work/$fuzzer.log" || echo 'no stats')"
 done
 exit "$status"

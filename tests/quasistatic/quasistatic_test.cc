@@ -204,8 +204,10 @@ TEST(QuasiStatic, ThermalEyringLubricantSolvesWithAnExactJacobian) {
   EXPECT_LT(s.cage_speed, 0.47 * c.operating.inner_speed);
   EXPECT_GT(std::abs(s.cage_speed - code3_cage_speed), 1e-6 * code3_cage_speed);
   Eigen::VectorXd x;
-  const auto system =
-      MakeQuasiStaticSystem(model, QuasiStaticOptions{}, SpeedHypothesis::kTraction, 1.0, &x);
+  // Named: the system keeps a reference to its options (a temporary here was a
+  // stack-use-after-scope that ASan found, scripts/sanitize-and-fuzz.sh).
+  const QuasiStaticOptions options;
+  const auto system = MakeQuasiStaticSystem(model, options, SpeedHypothesis::kTraction, 1.0, &x);
   Eigen::VectorXd steps = Eigen::VectorXd::Constant(x.size(), 1e-8);
   for (int j = 0; j < model.ball_count(); ++j) {
     steps.segment<3>(3 + 6 * j + 2).setConstant(1e-3);
