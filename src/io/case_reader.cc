@@ -534,7 +534,8 @@ BearingCase ReadCase(const std::optional<YAML::Node>& root, const std::string& p
 
 namespace {
 
-Lubricant ReadLubricant(const std::optional<YAML::Node>& root, ProblemList& problems) {
+Lubricant ReadLubricant(const std::optional<YAML::Node>& root, ProblemList& problems,
+                        const std::string& path) {
   Lubricant lub;
   if (!root) throw InputError(problems.problems());
   ReadLubricantMap(MapReader(*root, "", &problems), &lub);
@@ -547,12 +548,12 @@ Lubricant ReadLubricant(const std::optional<YAML::Node>& root, ProblemList& prob
 
 Lubricant ReadLubricantFile(const std::string& path) {
   ProblemList problems(path);
-  return ReadLubricant(LoadYamlFile(path, &problems), problems);
+  return ReadLubricant(LoadYamlFile(path, &problems), problems, path);
 }
 
 Lubricant ReadLubricantText(const std::string& text, const std::string& path) {
   ProblemList problems(path);
-  return ReadLubricant(LoadYamlText(text, &problems), problems);
+  return ReadLubricant(LoadYamlText(text, &problems), problems, path);
 }
 
 bool IsLubricantFilePath(const std::string& name) {
