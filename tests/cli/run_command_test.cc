@@ -116,8 +116,9 @@ TEST_P(ResumeTest, OutputsDoNotDependOnTheThreadCount) {
 // the run's power loss left out the balls' churning, 4 % of the drag: observables.cc.)
 TEST(RunCommand, BallAndLandDragPowerAreTheirLawsRowByRow) {
   const fs::path dir = FastCase();
+  // --output-digits 16: the rows as computed, so the laws hold to rounding.
   const auto run = RunRebdyn("run " + (dir / "case.yaml").string() +
-                             " --formulation dae --revs 2 --no-progress --out " +
+                             " --formulation dae --revs 2 --output-digits 16 --no-progress --out " +
                              (dir / "r").string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const rebdyn::TimeSeriesData d = rebdyn::ReadTimeSeries(dir / "r" / rebdyn::kTimeSeriesFileName);

@@ -243,8 +243,10 @@ TEST(FullDisk, ARunOnATinyDiskIsExitTwoWithOneLineAndNoHdf5Diagnostics) {
   EXPECT_EQ(r.exit_code, 2) << r.output;  // not a signal (-1), not 0
   const std::vector<std::string> errors = ErrorLines(r.output);
   ASSERT_EQ(errors.size(), 1u) << r.output;
-  EXPECT_NE(errors[0].find((run / "timeseries.h5").string() + " (No space left on device); kept: "
-                                                              "no rows of timeseries.h5"),
+  // The file, or one of its datasets (the write that found the disk full), then the reason.
+  EXPECT_EQ(errors[0].find("error: "), 0u) << errors[0];
+  EXPECT_NE(errors[0].find((run / "timeseries.h5").string()), std::string::npos) << errors[0];
+  EXPECT_NE(errors[0].find(" (No space left on device); kept: no rows of timeseries.h5"),
             std::string::npos)
       << errors[0];
   EXPECT_EQ(r.output.find("HDF5-DIAG"), std::string::npos) << r.output;
