@@ -8,8 +8,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "src/base/errors.h"
+#include "src/base/csv_text.h"
 #include "src/base/edit_distance.h"
+#include "src/base/errors.h"
 #include "src/base/range.h"
 
 namespace rebdyn {
@@ -79,36 +80,6 @@ std::string BaseOf(const std::string& name) {
   return base;
 }
 
-std::string Trim(std::string_view s) {
-  size_t b = 0;
-  size_t e = s.size();
-  while (b < e && (s[b] == ' ' || s[b] == '\t')) ++b;
-  while (e > b && (s[e - 1] == ' ' || s[e - 1] == '\t' || s[e - 1] == '\r')) --e;
-  std::string out(s.substr(b, e - b));
-  if (out.size() >= 2 && out.front() == '"' && out.back() == '"') {
-    out = out.substr(1, out.size() - 2);
-  }
-  return out;
-}
-
-struct Field {
-  std::string text;
-  int column{};  // 1-based character position of the field in its line
-};
-
-std::vector<Field> SplitFields(const std::string& line) {
-  std::vector<Field> fields;
-  size_t start = 0;
-  while (true) {
-    const size_t comma = line.find(',', start);
-    const std::string_view raw = std::string_view(line).substr(
-        start, comma == std::string::npos ? line.npos : comma - start);
-    fields.push_back({Trim(raw), static_cast<int>(start) + 1});
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return fields;
-}
 
 std::optional<double> ParseDouble(const std::string& text) {
   if (text.empty()) return std::nullopt;
@@ -121,14 +92,6 @@ std::optional<double> ParseDouble(const std::string& text) {
   return value;
 }
 
-// Where a message points: "FILE:LINE:COLUMN: " or "FILE:LINE: ".
-std::string At(const std::string& source, int line, int column = 0) {
-  std::ostringstream s;
-  s << source << ":" << line;
-  if (column > 0) s << ":" << column;
-  s << ": ";
-  return s.str();
-}
 
 struct RowValues {
   int line{};
@@ -161,7 +124,7 @@ TractionData ParseTractionCsv(const std::string& text, const std::string& source
     int number = 0;
     while (std::getline(in, line)) {
       ++number;
-      const std::string trimmed = Trim(line);
+      const std::string trimmed = TrimCsvField(line);
       if (trimmed.empty() || trimmed.front() == '#') continue;
       if (!line.empty() && line.back() == '\r') line.pop_back();
       lines.emplace_back(number, line);
@@ -173,14 +136,14 @@ TractionData ParseTractionCsv(const std::string& text, const std::string& source
 
   // Header.
   const int header_line = lines.front().first;
-  const std::vector<Field> header = SplitFields(lines.front().second);
+  const std::vector<CsvField> header = SplitCsvFields(lines.front().second);
   std::vector<const ColumnSpec*> column_specs;
   std::map<Quantity, int> index_of;  // quantity -> field index
   for (size_t i = 0; i < header.size(); ++i) {
-    const Field& h = header[i];
+    const CsvField& h = header[i];
     data.columns.push_back(h.text);
     const std::string where =
-        At(source, header_line, h.column) + "column " + std::to_string(i + 1) + " '" + h.text + "'";
+        SourceAt(source, header_line, h.column) + "column " + std::to_string(i + 1) + " '" + h.text + "'";
     const auto spec = std::find_if(Columns().begin(), Columns().end(),
                                    [&](const ColumnSpec& c) { return h.text == c.name; });
     if (spec != Columns().end()) {
@@ -218,15 +181,15 @@ TractionData ParseTractionCsv(const std::string& text, const std::string& source
     const bool has_a = index_of.contains(a);
     const bool has_b = index_of.contains(b);
     if (has_a && has_b) {
-      problems.push_back(At(source, header_line) + "give either '" + na + "' or '" + nb +
+      problems.push_back(SourceAt(source, header_line) + "give either '" + na + "' or '" + nb +
                          "', not both");
     } else if (required && !has_a && !has_b) {
-      problems.push_back(At(source, header_line) + "missing column '" + na + "' or '" + nb + "'");
+      problems.push_back(SourceAt(source, header_line) + "missing column '" + na + "' or '" + nb + "'");
     }
   };
   const auto required = [&](Quantity q, const char* name) {
     if (!index_of.contains(q)) {
-      problems.push_back(At(source, header_line) + "missing column '" + name + "'");
+      problems.push_back(SourceAt(source, header_line) + "missing column '" + name + "'");
     }
   };
   either(Quantity::kSlideRoll, Quantity::kSlipSpeed, "srr", "slip_m_s", true);
@@ -248,19 +211,19 @@ TractionData ParseTractionCsv(const std::string& text, const std::string& source
   std::vector<RowValues> rows;
   for (size_t r = 1; r < lines.size(); ++r) {
     const auto& [line_number, line] = lines[r];
-    const std::vector<Field> fields = SplitFields(line);
+    const std::vector<CsvField> fields = SplitCsvFields(line);
     std::vector<std::string> row_problems;
     RowValues row;
     row.line = line_number;
     if (fields.size() != header.size()) {
-      row_problems.push_back(At(source, line_number) + std::to_string(fields.size()) +
+      row_problems.push_back(SourceAt(source, line_number) + std::to_string(fields.size()) +
                              " fields, the header (line " + std::to_string(header_line) + ") has " +
                              std::to_string(header.size()));
     } else {
       for (size_t i = 0; i < fields.size(); ++i) {
         const ColumnSpec& spec = *column_specs[i];
-        const Field& f = fields[i];
-        const std::string where = At(source, line_number, f.column) + "column " +
+        const CsvField& f = fields[i];
+        const std::string where = SourceAt(source, line_number, f.column) + "column " +
                                   std::to_string(i + 1) + " (" + spec.name + ") = '" + f.text + "'";
         if (spec.quantity == Quantity::kCondition) {
           if (f.text.empty()) row_problems.push_back(where + ": empty condition label");
@@ -274,7 +237,7 @@ TractionData ParseTractionCsv(const std::string& text, const std::string& source
         }
         if (!spec.range.Contains(*value)) {
           row_problems.push_back(
-              At(source, line_number, f.column) +
+              SourceAt(source, line_number, f.column) +
               FieldProblem("column " + std::to_string(i + 1) + " (" + spec.name + ")", *value,
                            spec.unit, spec.range.ToString() + " (" + spec.hint + ")"));
           continue;
@@ -341,7 +304,7 @@ TractionData ParseTractionCsv(const std::string& text, const std::string& source
       if (given != row.condition_value || c.entrainment_speed != row.speed ||
           c.temperature != row.temperature) {
         std::ostringstream s;
-        s << At(source, row.line) << "condition '" << row.label << "' (first at line "
+        s << SourceAt(source, row.line) << "condition '" << row.label << "' (first at line "
           << c.first_line << ": " << condition_name << " = " << FormatValue(given)
           << ", speed_m_s = " << FormatValue(c.entrainment_speed)
           << ", temp_K = " << FormatValue(c.temperature) << ") has here " << condition_name << " = "

@@ -10,6 +10,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "src/base/csv_text.h"
 #include "src/base/errors.h"
 
 namespace rebdyn {
@@ -43,34 +44,6 @@ const std::array<Column, kColumns> kColumnSpecs = {{
     {"power_loss_sigma_W", "W", 0.0, kInf, false},
 }};
 
-std::string Trim(const std::string& s) {
-  size_t b = 0, e = s.size();
-  while (b < e && (s[b] == ' ' || s[b] == '\t')) ++b;
-  while (e > b && (s[e - 1] == ' ' || s[e - 1] == '\t' || s[e - 1] == '\r')) --e;
-  return s.substr(b, e - b);
-}
-
-std::vector<std::pair<std::string, int>> Split(const std::string& line) {
-  std::vector<std::pair<std::string, int>> out;
-  size_t start = 0;
-  while (true) {
-    const size_t comma = line.find(',', start);
-    out.emplace_back(Trim(line.substr(start, comma == std::string::npos ? std::string::npos
-                                                                         : comma - start)),
-                     static_cast<int>(start) + 1);
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return out;
-}
-
-std::string At(const std::string& source, int line, int column = 0) {
-  std::ostringstream s;
-  s << source << ":" << line;
-  if (column > 0) s << ":" << column;
-  s << ": ";
-  return s.str();
-}
 
 std::string AllowedRange(const Column& c) {
   std::ostringstream s;
@@ -96,10 +69,10 @@ BearingMeasurements ParseBearingMeasurements(const std::string& text, const std:
     int number = 0;
     while (std::getline(in, line)) {
       ++number;
-      const std::string t = Trim(line);
+      const std::string t = TrimCsvField(line);
       if (t.empty()) continue;
       if (t.front() == '#') {
-        m.comments.push_back(Trim(t.substr(t.size() > 1 && t[1] == ' ' ? 2 : 1)));
+        m.comments.push_back(TrimCsvField(t.substr(t.size() > 1 && t[1] == ' ' ? 2 : 1)));
         continue;
       }
       lines.emplace_back(number, t);
@@ -107,16 +80,16 @@ BearingMeasurements ParseBearingMeasurements(const std::string& text, const std:
   }
   if (lines.empty()) throw InputError({source + ": no header line (empty, or only # comments)"});
   const int header_line = lines.front().first;
-  const auto header = Split(lines.front().second);
+  const auto header = SplitCsvFields(lines.front().second);
   std::array<int, kColumns> field_of;
   field_of.fill(-1);
   for (size_t i = 0; i < header.size(); ++i) {
     int found = -1;
     for (int c = 0; c < kColumns; ++c) {
-      if (header[i].first == kColumnSpecs[c].name) found = c;
+      if (header[i].text == kColumnSpecs[c].name) found = c;
     }
-    const std::string where = At(source, header_line, header[i].second) + "column '" +
-                              header[i].first + "'";
+    const std::string where = SourceAt(source, header_line, header[i].column) + "column '" +
+                              header[i].text + "'";
     if (found < 0) {
       std::ostringstream known;
       for (const Column& c : kColumnSpecs) known << " " << c.name;
@@ -131,14 +104,14 @@ BearingMeasurements ParseBearingMeasurements(const std::string& text, const std:
   for (int c = 0; c < kColumns; ++c) {
     if (kColumnSpecs[c].required && field_of[c] < 0) {
       std::ostringstream msg;
-      msg << At(source, header_line) << "missing column '" << kColumnSpecs[c].name << "' ["
+      msg << SourceAt(source, header_line) << "missing column '" << kColumnSpecs[c].name << "' ["
           << kColumnSpecs[c].unit << "]";
       problems.push_back(msg.str());
     }
   }
   for (const auto& [value, sigma] : {std::pair{kTorque, kTorqueSigma}, {kPower, kPowerSigma}}) {
     if ((field_of[value] >= 0) != (field_of[sigma] >= 0)) {
-      problems.push_back(At(source, header_line) + "column '" + kColumnSpecs[value].name +
+      problems.push_back(SourceAt(source, header_line) + "column '" + kColumnSpecs[value].name +
                          "' needs '" + kColumnSpecs[sigma].name + "' and the other way round");
     }
   }
@@ -146,9 +119,9 @@ BearingMeasurements ParseBearingMeasurements(const std::string& text, const std:
 
   for (size_t r = 1; r < lines.size(); ++r) {
     const auto& [number, line] = lines[r];
-    const auto fields = Split(line);
+    const auto fields = SplitCsvFields(line);
     if (fields.size() != header.size()) {
-      problems.push_back(At(source, number) + std::to_string(fields.size()) +
+      problems.push_back(SourceAt(source, number) + std::to_string(fields.size()) +
                          " fields, the header (line " + std::to_string(header_line) + ") has " +
                          std::to_string(header.size()));
       continue;
@@ -166,7 +139,7 @@ BearingMeasurements ParseBearingMeasurements(const std::string& text, const std:
       const bool sigma = spec.high == kInf;
       if (cell.empty() || ec != std::errc() || ptr != cell.data() + cell.size() ||
           !std::isfinite(x) || x < spec.low || x > spec.high || (sigma && !(x > 0.0))) {
-        problems.push_back(At(source, number, column) + spec.name + " = '" + cell +
+        problems.push_back(SourceAt(source, number, column) + spec.name + " = '" + cell +
                            "': must be a number in " + AllowedRange(spec));
         ok = false;
         continue;
@@ -175,7 +148,7 @@ BearingMeasurements ParseBearingMeasurements(const std::string& text, const std:
     }
     for (const auto& [value, sigma] : {std::pair{kTorque, kTorqueSigma}, {kPower, kPowerSigma}}) {
       if (field_of[value] >= 0 && v[value].has_value() != v[sigma].has_value()) {
-        problems.push_back(At(source, number) + kColumnSpecs[value].name + " and " +
+        problems.push_back(SourceAt(source, number) + kColumnSpecs[value].name + " and " +
                            kColumnSpecs[sigma].name + " must both be given or both be empty");
         ok = false;
       }
