@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Installs rebdyn's build dependencies from Debian 12 packages (idempotent; run as root). clang-14
-# and its sanitizer, OpenMP and libFuzzer runtimes are for scripts/sanitize-and-fuzz.sh (CI).
+# Installs rebdyn's build dependencies from Debian 12 packages (idempotent; run as root).
+# scripts/sanitize-and-fuzz.sh installs its own (clang-14 and its runtimes).
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
@@ -10,7 +10,6 @@ packages=(
   libopenmpi-dev openmpi-bin
   python3 python3-matplotlib python3-h5py
   pybind11-dev python3-dev python3-numpy python3-pytest
-  clang-14 libclang-rt-14-dev libomp-14-dev libfuzzer-14-dev
 )
 missing=()
 for p in "${packages[@]}"; do

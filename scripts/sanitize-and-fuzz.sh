@@ -10,6 +10,10 @@
 # (default build-san) the build folder; REBDYN_SAN_JOBS (default 2) build and test jobs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# clang-14 and its sanitizer, OpenMP and libFuzzer runtimes (Debian 12; as root).
+if ! command -v clang++-14 > /dev/null || ! dpkg -s libfuzzer-14-dev > /dev/null 2>&1; then
+  apt-get update && apt-get install -y clang-14 libclang-rt-14-dev libomp-14-dev libfuzzer-14-dev
+fi
 build=${REBDYN_SAN_BUILD:-build-san}
 seconds=${REBDYN_FUZZ_SECONDS:-60}
 bin=${REBDYN_BIN:-build/rebdyn}
