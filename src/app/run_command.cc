@@ -15,6 +15,7 @@
 #include <span>
 #include <sstream>
 #include <thread>
+#include <tuple>
 #include <utility>
 
 #include "src/analysis/steady_state.h"
@@ -99,6 +100,14 @@ void FillRow(const BearingObservables& o, const RunStatistics& statistics, const
   row->Set(ids.ring_torque, std::vector<double>{o.inner_torque, o.outer_torque});
   row->Set(ids.inner_ring_force,
            std::vector<double>{o.inner_force(0), o.inner_force(1), o.inner_force(2)});
+  row->Set(ids.outer_ring_force,
+           std::vector<double>{o.outer_force(0), o.outer_force(1), o.outer_force(2)});
+  for (const auto& [ring, position, tilt] :
+       {std::tuple{&o.inner_ring, ids.inner_ring_position, ids.inner_ring_tilt},
+        std::tuple{&o.outer_ring, ids.outer_ring_position, ids.outer_ring_tilt}}) {
+    row->Set(position, std::vector<double>{ring->position(0), ring->position(1), ring->position(2)});
+    row->Set(tilt, std::vector<double>{ring->tilt(0), ring->tilt(1)});
+  }
   row->Set(ids.power_loss, o.power_loss);
   row->Set(ids.power_loss_by_interaction, o.power_by_interaction);
   row->Set(ids.load_slip_integral, statistics.load_slip_integral);
@@ -373,6 +382,14 @@ void DynamicRun::Build() {
     ring << "inner ring prescribed at (" << p(0) << ", " << p(1) << ", " << p(2)
          << ") µm, where it carries the applied load (quasi-static: (" << q(0) << ", " << q(1)
          << ", " << q(2) << ") µm)";
+    log_->Append(ring.str());
+  }
+  if (system.layout().free_outer_ring()) {
+    const Vec3<double> p = system.outer_ring_start() * 1e6;
+    std::ostringstream ring;
+    ring << "outer ring free on its housing support, starting at (" << p(0) << ", " << p(1)
+         << ", " << p(2) << ") µm, where the support carries the applied loads and the weights; "
+         << "every body starts translated with it";
     log_->Append(ring.str());
   }
   IntegratorOptions& io = integrator_options_;

@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <exception>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -14,8 +15,8 @@ namespace rebdyn {
 
 namespace {
 
-// Entries of the border (cage + ring) of the largest layout.
-constexpr int kBorderMax = CageSlice::kSize + RingSlice::kMaxSize;
+// Entries of the border (cage + inner ring + outer ring) of the largest layout.
+constexpr int kBorderMax = CageSlice::kSize + 2 * RingSlice::kMaxSize;
 
 }  // namespace
 
@@ -42,7 +43,8 @@ BearingSystem::BearingSystem(const BearingModel& model, FormulationKind kind,
       layout_(kind, model.ball_count(),
               model.input().operating.inner_ring_motion == RingMotion::kPrescribed ? 0
               : model.input().operating.moment_given                               ? 5
-                                                                                   : 3),
+                                                                                   : 3,
+              model.input().operating.outer_ring_motion == OuterRingMotion::kFree ? 5 : 0),
       options_(options),
       reference_speed_(start.cage_speed) {
   const SolverSettings& s = model.input().solver;
@@ -51,7 +53,23 @@ BearingSystem::BearingSystem(const BearingModel& model, FormulationKind kind,
   scales_.time = s.time_scale;
   scales_.velocity = s.length_scale / s.time_scale;
   for (int j = 0; j < model.ball_count(); ++j) azimuth_.push_back(model.BallAzimuth(j));
+  if (layout_.free_outer_ring()) {
+    // The housing support carries the applied loads and every body's weight.
+    const BearingCase& in = model.input();
+    const OperatingPoint op = Operating(0.0);
+    Vec3<double> f(op.axial_load, 0.0, op.radial_load);
+    if (options.gravity) {
+      const double mass = in.inner_race.mass + in.cage_body.mass + in.outer_race.mass +
+                          model.ball_count() * model.ball_mass();
+      f += mass * Vec3<double>(in.operating.gravity[0], in.operating.gravity[1],
+                               in.operating.gravity[2]);
+    }
+    const RingSupport& k = in.operating.outer_ring_support;
+    outer_start_ = Vec3<double>(f(0) / k.axial_stiffness, f(1) / k.radial_stiffness,
+                                f(2) / k.radial_stiffness);
+  }
   prescribed_ring_.position = start.ring_displacement.head<3>();
+  if (layout_.free_outer_ring()) prescribed_ring_.position += outer_start_;
   if (model.input().operating.moment_given) {
     prescribed_ring_.tilt = start.ring_displacement.tail<2>();
   } else {
@@ -157,9 +175,7 @@ RingState<T> BearingSystem::Ring(const T* y) const {
   using S = RingSlice;
   RingState<T> r;
   if (!layout_.free_ring()) {
-    const RingState<double>& p = prescribed_ring_;
-    return RingState<T>{p.position.cast<T>(), p.velocity.cast<T>(), p.tilt.cast<T>(),
-                        p.tilt_rate.cast<T>()};
+    return CastRing<T>(prescribed_ring_);
   }
   for (int k = 0; k < 3; ++k) {
     r.position(k) = y[S::kPosition + k] * scales_.length;
@@ -174,26 +190,81 @@ RingState<T> BearingSystem::Ring(const T* y) const {
   return r;
 }
 
+template <typename T>
+RingState<T> BearingSystem::OuterRing(const T* y) const {
+  using S = RingSlice;
+  RingState<T> r;
+  if (!layout_.free_outer_ring()) return r;
+  for (int k = 0; k < 3; ++k) {
+    r.position(k) = y[S::kPosition + k] * scales_.length;
+    r.velocity(k) = y[S::kVelocity + k] * scales_.velocity;
+  }
+  r.tilt << y[S::kTilt], y[S::kTilt + 1];
+  r.tilt_rate << y[S::kTiltRate] / scales_.time, y[S::kTiltRate + 1] / scales_.time;
+  return r;
+}
+
+template <typename T>
+RaceKinematicState<T> BearingSystem::OuterRace(const T* y) const {
+  const double speed = model_.input().operating.outer_speed;
+  if (!layout_.free_outer_ring()) return OuterRaceKinematics<T>(speed);
+  return RaceKinematics(OuterRing(y), speed);
+}
+
 Eigen::VectorXd BearingSystem::InitialState(const QuasiStaticSolution& qs) const {
   const StateLayout& l = layout_;
   Eigen::VectorXd y = Eigen::VectorXd::Zero(l.size());
+  // Every body translated by the outer ring's start p (zero for a fixed outer ring): a ball at
+  // (x, r, ψ) orbiting at θ̇ moves to x + p_1 and the cylindrical (r', ψ') of r e_r(ψ) + p with
+  // its velocity and spin vectors unchanged, seen in the orbital frame at ψ'.
+  const Vec3<double>& p = outer_start_;
+  const bool translated = l.free_outer_ring();
   for (int j = 0; j < l.balls(); ++j) {
     double* yb = y.data() + l.Ball(j);
     const QuasiStaticBall& b = qs.balls[j];
-    yb[l.OrbitRate()] = (b.orbital_speed - reference_speed_) * scales_.time;
-    for (int k = 0; k < 3; ++k) yb[l.Spin() + k] = b.angular_velocity(k) * scales_.time;
-    if (l.Axial() >= 0) {
-      yb[l.Axial()] = b.axial_position / scales_.length;
-      yb[l.Radial()] = (b.radial_position - model_.pitch_radius()) / scales_.length;
+    double x = b.axial_position, r = b.radial_position, rate = b.orbital_speed, radial_rate = 0.0;
+    double angle = 0.0;  // ψ' − ψ [rad]
+    Vec3<double> w = b.angular_velocity;
+    if (translated) {
+      const double psi = azimuth_[j];
+      const double cy = r * std::cos(psi) + p(1), cz = r * std::sin(psi) + p(2);
+      const double moved = std::atan2(cz, cy);
+      angle = std::remainder(moved - psi, 2.0 * std::numbers::pi);
+      const Vec3<double> v = r * rate * Vec3<double>(0.0, -std::sin(psi), std::cos(psi));
+      const Vec3<double> e_r(0.0, std::cos(moved), std::sin(moved));
+      const Vec3<double> e_t(0.0, -std::sin(moved), std::cos(moved));
+      const Vec3<double> spin = w(0) * Vec3<double>::UnitX() +
+                                w(1) * Vec3<double>(0.0, std::cos(psi), std::sin(psi)) +
+                                w(2) * Vec3<double>(0.0, -std::sin(psi), std::cos(psi));
+      x += p(0);
+      r = std::hypot(cy, cz);
+      rate = v.dot(e_t) / r;
+      radial_rate = v.dot(e_r);
+      w = Vec3<double>(spin(0), spin.dot(e_r), spin.dot(e_t));
     }
+    yb[l.OrbitAngle()] = angle;
+    yb[l.OrbitRate()] = (rate - reference_speed_) * scales_.time;
+    for (int k = 0; k < 3; ++k) yb[l.Spin() + k] = w(k) * scales_.time;
+    if (l.Axial() >= 0) {
+      yb[l.Axial()] = x / scales_.length;
+      yb[l.Radial()] = (r - model_.pitch_radius()) / scales_.length;
+    }
+    if (l.RadialRate() >= 0) yb[l.RadialRate()] = radial_rate / scales_.velocity;
   }
   double* yc = y.data() + l.Cage();
   yc[CageSlice::kQuaternion] = 1.0;  // identity orientation
   yc[CageSlice::kBodyRate] = qs.cage_speed * scales_.time;
+  if (translated) {
+    for (int k = 0; k < 3; ++k) yc[CageSlice::kPosition + k] = p(k) / scales_.length;
+    double* yo = y.data() + l.OuterRing();
+    for (int k = 0; k < 3; ++k) yo[RingSlice::kPosition + k] = p(k) / scales_.length;
+  }
   if (!l.free_ring()) return y;
   double* yr = y.data() + l.Ring();
-  for (int k = 0; k < 3; ++k)
-    yr[RingSlice::kPosition + k] = qs.ring_displacement(k) / scales_.length;
+  for (int k = 0; k < 3; ++k) {
+    const double d = qs.ring_displacement(k);
+    yr[RingSlice::kPosition + k] = (translated ? d + p(k) : d) / scales_.length;
+  }
   if (l.free_tilt()) {
     yr[RingSlice::kTilt] = qs.ring_displacement(3);
     yr[RingSlice::kTilt + 1] = qs.ring_displacement(4);
@@ -216,31 +287,48 @@ void BearingSystem::AddCageLoad(const Vec3<T>& force, const Vec3<T>& moment,
 }
 
 template <typename T>
-void BearingSystem::AddRingLoad(const Vec3<T>& force, const Vec3<T>& moment, T* rate_ring) const {
+void BearingSystem::AddRingLoad(bool outer, const Vec3<T>& force, const Vec3<T>& moment,
+                                T* rate_border) const {
+  if (outer ? !layout_.free_outer_ring() : !layout_.free_ring()) return;
   const double ts = scales_.time;
-  const RigidBodyInertia& ring = model_.input().inner_race;
+  const RigidBodyInertia& ring = outer ? model_.input().outer_race : model_.input().inner_race;
+  T* rate_ring = rate_border + (outer ? layout_.OuterRing() : layout_.Ring()) - layout_.Cage();
   for (int k = 0; k < 3; ++k) {
     rate_ring[RingSlice::kVelocity + k] += ts * force(k) / (scales_.velocity * ring.mass);
   }
-  if (layout_.free_tilt()) {
+  if (outer || layout_.free_tilt()) {
     rate_ring[RingSlice::kTiltRate] += ts * ts * moment(1) / ring.transverse_inertia;
     rate_ring[RingSlice::kTiltRate + 1] += ts * ts * moment(2) / ring.transverse_inertia;
   }
 }
 
 template <typename T>
-void BearingSystem::BallTerm(int j, double tau, const T* y_ball, const T* y_cage, const T* y_ring,
-                             const Eigen::Vector2d* position, T* rate_ball, T* rate_cage,
-                             T* rate_ring) const {
+void BearingSystem::AddRingRates(const RingState<T>& d, bool tilt, T* rate_ring) const {
+  const double ts = scales_.time;
+  for (int k = 0; k < 3; ++k) {
+    rate_ring[RingSlice::kPosition + k] += ts * d.position(k) / scales_.length;
+    rate_ring[RingSlice::kVelocity + k] += ts * d.velocity(k) / scales_.velocity;
+  }
+  if (tilt) {
+    for (int k = 0; k < 2; ++k) {
+      rate_ring[RingSlice::kTilt + k] += ts * d.tilt(k);
+      rate_ring[RingSlice::kTiltRate + k] += ts * ts * d.tilt_rate(k);
+    }
+  }
+}
+
+template <typename T>
+void BearingSystem::BallTerm(int j, double tau, const T* y_ball, const T* y_border,
+                             const Eigen::Vector2d* position, T* rate_ball, T* rate_border) const {
   const StateLayout& l = layout_;
   const double ts = scales_.time;
   const BallState<T> ball = Ball(j, y_ball, tau, position);
-  const RingState<T> ring = Ring(y_ring);
-  const CageState<T> cage = Cage(y_cage);
+  const RingState<T> ring = Ring(y_border + (l.Ring() - l.Cage()));
+  const CageState<T> cage = Cage(y_border);
   const BallDynamics<T> d =
-      EvaluateBall(model_, options_, ball, InnerRaceKinematics(ring, Operating(tau).inner_speed),
-                   OuterRaceKinematics<T>(model_.input().operating.outer_speed),
-                   CageKinematics(cage), azimuth_[j]);
+      EvaluateBall(model_, options_, ball, RaceKinematics(ring, Operating(tau).inner_speed),
+                   OuterRace(y_border + (l.OuterRing() - l.Cage())), CageKinematics(cage),
+                   azimuth_[j]);
   // Ball rows.
   rate_ball[l.OrbitAngle()] = ts * (d.derivative.orbit_angle - reference_speed_);
   rate_ball[l.OrbitRate()] = ts * ts * d.derivative.orbit_rate;
@@ -257,16 +345,19 @@ void BearingSystem::BallTerm(int j, double tau, const T* y_ball, const T* y_cage
     rate_ball[l.AxialRate()] = ts * d.derivative.axial_rate / scales_.velocity;
     rate_ball[l.RadialRate()] = ts * d.derivative.radial_rate / scales_.velocity;
   }
-  // What the ball exerts on the ring and on the cage.
-  AddRingLoad(d.force_on_inner, d.moment_on_inner, rate_ring);
-  AddCageLoad(d.force_on_cage, d.moment_on_cage, cage.Rotation(), rate_cage);
+  // What the ball exerts on the rings and on the cage.
+  AddRingLoad(false, d.force_on_inner, d.moment_on_inner, rate_border);
+  AddRingLoad(true, d.force_on_outer, d.moment_on_outer, rate_border);
+  AddCageLoad(d.force_on_cage, d.moment_on_cage, cage.Rotation(), rate_border);
 }
 
 template <typename T>
-void BearingSystem::BodyTerms(double tau, const T* y_cage, const T* y_ring, T* rate_cage,
-                              T* rate_ring) const {
+void BearingSystem::BodyTerms(double tau, const T* y_border, T* rate_border) const {
+  const StateLayout& l = layout_;
   const double ts = scales_.time;
-  const CageState<T> cage = Cage(y_cage);
+  const T* y_outer = y_border + (l.OuterRing() - l.Cage());
+  T* rate_cage = rate_border;
+  const CageState<T> cage = Cage(y_border);
   const CageState<T> dc =
       CageDerivative<T>(model_, options_, cage, Vec3<T>(Vec3<T>::Zero()), Vec3<T>(Vec3<T>::Zero()));
   for (int k = 0; k < 3; ++k) {
@@ -284,14 +375,13 @@ void BearingSystem::BodyTerms(double tau, const T* y_cage, const T* y_ring, T* r
     const Vec3<T> arm = Vec3<T>(T(p[0]), T(p[1]), T(p[2])) - cage.position;
     AddCageLoad(force, Vec3<T>(arm.cross(force)), cage.Rotation(), rate_cage);
   }
-  const RingState<T> ring = Ring(y_ring);
+  const RingState<T> ring = Ring(y_border + (l.Ring() - l.Cage()));
   const OperatingPoint op = Operating(tau);
+  const BearingCase& in = model_.input();
   if (options_.cage_interactions && !model_.lands().empty()) {
-    const BearingCase& in = model_.input();
     const bool inner_guided = in.cage.guidance == CageGuidance::kInnerRace;
-    const RaceKinematicState<T> race = inner_guided
-                                           ? InnerRaceKinematics(ring, op.inner_speed)
-                                           : OuterRaceKinematics<T>(in.operating.outer_speed);
+    const RaceKinematicState<T> race =
+        inner_guided ? RaceKinematics(ring, op.inner_speed) : OuterRace(y_outer);
     const CageKinematicState<T> kin = CageKinematics(cage);
     Vec3<T> force = Vec3<T>::Zero(), moment = Vec3<T>::Zero();
     Vec3<T> ring_force = Vec3<T>::Zero(), ring_moment = Vec3<T>::Zero();
@@ -303,28 +393,32 @@ void BearingSystem::BodyTerms(double tau, const T* y_cage, const T* y_ring, T* r
       ring_moment += r.moment_on_race;
     }
     AddCageLoad(force, moment, kin.rotation, rate_cage);
-    if (inner_guided) AddRingLoad(ring_force, ring_moment, rate_ring);
+    AddRingLoad(!inner_guided, ring_force, ring_moment, rate_border);
   }
-  // The rotating (unbalance) load, turning with the inner ring: ψ = ψ_0 + φ_i(t)
-  // (docs/physics.md §10.4, §10.7).
-  const OperatingConditions& in = model_.input().operating;
-  Vec3<T> unbalance = Vec3<T>::Zero();
-  if (in.unbalance_force > 0.0) {
-    const double psi = in.unbalance_phase + op.inner_angle;
-    unbalance = Vec3<T>(T(0.0), T(in.unbalance_force * std::cos(psi)),
-                        T(in.unbalance_force * std::sin(psi)));
-  }
-  const RingState<T> dr = RingDerivative<T>(model_, options_, op, ring, unbalance,
-                                            Vec3<T>(Vec3<T>::Zero()), layout_.free_tilt());
-  for (int k = 0; k < 3; ++k) {
-    rate_ring[RingSlice::kPosition + k] += ts * dr.position(k) / scales_.length;
-    rate_ring[RingSlice::kVelocity + k] += ts * dr.velocity(k) / scales_.velocity;
-  }
-  if (layout_.free_tilt()) {
-    for (int k = 0; k < 2; ++k) {
-      rate_ring[RingSlice::kTilt + k] += ts * dr.tilt(k);
-      rate_ring[RingSlice::kTiltRate + k] += ts * ts * dr.tilt_rate(k);
+  if (l.free_ring()) {
+    // The applied loads and the rotating (unbalance) load, turning with the inner ring:
+    // ψ = ψ_0 + φ_i(t) (docs/physics.md §10.4, §10.7).
+    const OperatingConditions& o = in.operating;
+    Vec3<T> unbalance = Vec3<T>::Zero();
+    if (o.unbalance_force > 0.0) {
+      const double psi = o.unbalance_phase + op.inner_angle;
+      unbalance = Vec3<T>(T(0.0), T(o.unbalance_force * std::cos(psi)),
+                          T(o.unbalance_force * std::sin(psi)));
     }
+    const RingState<T> dr = RingDerivative<T>(
+        model_, options_, in.inner_race, op.inner_speed, ring,
+        Vec3<T>(unbalance + Vec3<T>(T(op.axial_load), T(0), T(op.radial_load))),
+        Vec3<T>(T(0), T(o.moment), T(0)), l.free_tilt());
+    AddRingRates(dr, l.free_tilt(), rate_border + (l.Ring() - l.Cage()));
+  }
+  if (l.free_outer_ring()) {
+    const RingState<T> outer = OuterRing(y_outer);
+    Vec3<T> force, moment;
+    OuterRingSupportLoad(in, outer, &force, &moment);
+    const RingState<T> dr =
+        RingDerivative<T>(model_, options_, in.outer_race, in.operating.outer_speed, outer, force,
+                          moment, true);
+    AddRingRates(dr, true, rate_border + (l.OuterRing() - l.Cage()));
   }
 }
 
@@ -352,13 +446,12 @@ void BearingSystem::SolveBallPositions(double tau, const double* y,
   if (static_cast<int>(positions->size()) != l.balls()) {
     positions->assign(l.balls(), Eigen::Vector2d(0.0, model_.pitch_radius()));
   }
-  const RingState<double> ring = Ring(y + l.Ring());
   const RaceKinematicState<Jet2> inner =
-      InnerRaceKinematics(RingState<Jet2>{ring.position.cast<Jet2>(), ring.velocity.cast<Jet2>(),
-                                          ring.tilt.cast<Jet2>(), ring.tilt_rate.cast<Jet2>()},
-                          Operating(tau).inner_speed);
+      RaceKinematics(CastRing<Jet2>(Ring(y + l.Ring())), Operating(tau).inner_speed);
+  const double outer_speed = model_.input().operating.outer_speed;
   const RaceKinematicState<Jet2> outer =
-      OuterRaceKinematics<Jet2>(model_.input().operating.outer_speed);
+      l.free_outer_ring() ? RaceKinematics(CastRing<Jet2>(OuterRing(y + l.OuterRing())), outer_speed)
+                          : OuterRaceKinematics<Jet2>(outer_speed);
   const double m = model_.ball_mass();
   const double tolerance = 1e-10 * scales_.force;
   constexpr int kMaxIterations = 100;
@@ -422,24 +515,20 @@ void BearingSystem::Rhs(double tau, const double* y, const BallPositions* positi
     throw std::invalid_argument("BearingSystem::Rhs: the constrained layout needs ball positions");
   }
   std::fill(ydot, ydot + l.size(), 0.0);
-  const double* yc = y + l.Cage();
-  const double* yr = y + l.Ring();                          // not read when the ring is prescribed
-  std::array<double, RingSlice::kMaxSize> reaction_sink{};  // rates of a prescribed ring
-  double* rate_ring = l.free_ring() ? ydot + l.Ring() : reaction_sink.data();
+  const double* y_border = y + l.Cage();
   // Each ball's contributions to the cage and ring rates go to its own slots, summed in ball
   // order afterwards: the result does not depend on the thread count.
   std::vector<double> border(static_cast<size_t>(l.balls()) * kBorderMax, 0.0);
   ForEachBall([&](int j) {
     const Eigen::Vector2d* position = positions ? &(*positions)[j] : nullptr;
-    double* b = border.data() + j * kBorderMax;
-    BallTerm(j, tau, y + l.Ball(j), yc, yr, position, ydot + l.Ball(j), b, b + CageSlice::kSize);
+    BallTerm(j, tau, y + l.Ball(j), y_border, position, ydot + l.Ball(j),
+             border.data() + j * kBorderMax);
   });
   for (int j = 0; j < l.balls(); ++j) {
     const double* b = border.data() + j * kBorderMax;
-    for (int k = 0; k < CageSlice::kSize; ++k) ydot[l.Cage() + k] += b[k];
-    for (int k = 0; k < l.ring_size(); ++k) rate_ring[k] += b[CageSlice::kSize + k];
+    for (int k = 0; k < l.border_size(); ++k) ydot[l.Cage() + k] += b[k];
   }
-  BodyTerms(tau, yc, yr, ydot + l.Cage(), rate_ring);
+  BodyTerms(tau, y_border, ydot + l.Cage());
 }
 
 void BearingSystem::BallAlgebraicBlock(int j, double tau, const double* y, Eigen::Vector2d* g,
@@ -452,11 +541,9 @@ void BearingSystem::BallAlgebraicBlock(int j, double tau, const double* y, Eigen
   std::vector<Jet2> ball(y + l.Ball(j), y + l.Ball(j) + l.per_ball());
   ball[l.Axial()].v[0] = 1.0;
   ball[l.Radial()].v[1] = 1.0;
-  const std::vector<Jet2> cage(y + l.Cage(), y + l.Cage() + CageSlice::kSize);
-  const std::vector<Jet2> ring(y + l.Ring(), y + l.Ring() + l.ring_size());
+  const std::vector<Jet2> y_border(y + l.Cage(), y + l.size());
   std::vector<Jet2> rate_ball(l.per_ball()), border(kBorderMax);
-  BallTerm(j, tau, ball.data(), cage.data(), ring.data(), nullptr, rate_ball.data(), border.data(),
-           border.data() + CageSlice::kSize);
+  BallTerm(j, tau, ball.data(), y_border.data(), nullptr, rate_ball.data(), border.data());
   const Jet2& gx = rate_ball[l.Axial()];
   const Jet2& gr = rate_ball[l.Radial()];
   *g << gx.a, gr.a;
@@ -507,19 +594,21 @@ void BearingSystem::BuildJacobianPattern() {
 }
 
 // The Jet size is the number of local variables of a ball term, per_ball + border: 20 for the
-// dae layout and 22 for the full one with a prescribed ring; a free ring takes the 32 of the
-// largest layout (9 + 13 + 10).
+// dae layout and 22 for the full one with fixed outer and prescribed inner rings; a free inner
+// ring takes up to 32 (9 + 13 + 10), a free outer ring up to 42 (9 + 13 + 10 + 10).
 void BearingSystem::Jacobian(double tau, const double* y, double* values) const {
   if (pattern_.empty()) {
     throw std::logic_error("BearingSystem::Jacobian: the constrained layout has no Jacobian");
   }
-  switch (layout_.per_ball() + layout_.border_size()) {
+  const int size = layout_.per_ball() + layout_.border_size();
+  switch (size) {
     case 20:
       return JacobianWithJets<20>(tau, y, values);
     case 22:
       return JacobianWithJets<22>(tau, y, values);
     default:
-      return JacobianWithJets<32>(tau, y, values);
+      return size <= 32 ? JacobianWithJets<32>(tau, y, values)
+                        : JacobianWithJets<42>(tau, y, values);
   }
 }
 
@@ -542,9 +631,8 @@ void BearingSystem::JacobianWithJets(double tau, const double* y, double* values
     for (int k = 0; k < border; ++k) border_jet[k] = Jet(y[l.Cage() + k], nb + k);
     rate_ball.fill(Jet(0.0));
     rate_border.fill(Jet(0.0));
-    BallTerm(j, tau, ball_jet.data(), border_jet.data(), border_jet.data() + CageSlice::kSize,
-             static_cast<const Eigen::Vector2d*>(nullptr), rate_ball.data(), rate_border.data(),
-             rate_border.data() + CageSlice::kSize);
+    BallTerm(j, tau, ball_jet.data(), border_jet.data(),
+             static_cast<const Eigen::Vector2d*>(nullptr), rate_ball.data(), rate_border.data());
     const long* ball_row = ball_block_[j].data();
     for (int r = 0; r < nb; ++r) {
       for (int c = 0; c < nb + border; ++c) {
@@ -565,8 +653,7 @@ void BearingSystem::JacobianWithJets(double tau, const double* y, double* values
   std::array<Jet, kBorderMax> border_jet, rate_border;
   for (int k = 0; k < border; ++k) border_jet[k] = Jet(y[l.Cage() + k], k);
   rate_border.fill(Jet(0.0));
-  BodyTerms(tau, border_jet.data(), border_jet.data() + CageSlice::kSize, rate_border.data(),
-            rate_border.data() + CageSlice::kSize);
+  BodyTerms(tau, border_jet.data(), rate_border.data());
   for (int r = 0; r < border; ++r) {
     for (int c = 0; c < border; ++c) values[border_block_[r * border + c]] += rate_border[r].v[c];
   }
@@ -578,9 +665,9 @@ BallDynamics<double> BearingSystem::BallDiagnostics(int j, double tau, const dou
   const BallState<double> ball =
       Ball(j, y + l.Ball(j), tau, positions ? &(*positions)[j] : nullptr);
   const RingState<double> ring = Ring(y + l.Ring());
-  return EvaluateBall(model_, options_, ball, InnerRaceKinematics(ring, Operating(tau).inner_speed),
-                      OuterRaceKinematics<double>(model_.input().operating.outer_speed),
-                      CageKinematics(Cage(y + l.Cage())), azimuth_[j]);
+  return EvaluateBall(model_, options_, ball, RaceKinematics(ring, Operating(tau).inner_speed),
+                      OuterRace(y + l.OuterRing()), CageKinematics(Cage(y + l.Cage())),
+                      azimuth_[j]);
 }
 
 BallCageInteraction<double> BearingSystem::PocketDiagnostics(
@@ -599,8 +686,8 @@ std::vector<CageLandInteraction<double>> BearingSystem::LandDiagnostics(double t
   const RingState<double> ring = Ring(y + layout_.Ring());
   const bool inner_guided = model_.input().cage.guidance == CageGuidance::kInnerRace;
   const RaceKinematicState<double> race =
-      inner_guided ? InnerRaceKinematics(ring, Operating(tau).inner_speed)
-                   : OuterRaceKinematics<double>(model_.input().operating.outer_speed);
+      inner_guided ? RaceKinematics(ring, Operating(tau).inner_speed)
+                   : OuterRace(y + layout_.OuterRing());
   const CageKinematicState<double> kin = CageKinematics(Cage(y + layout_.Cage()));
   for (const CageLandConstants& land : model_.lands()) {
     out.push_back(EvaluateCageLand(land, kin, race));
@@ -612,5 +699,6 @@ template BallState<double> BearingSystem::Ball(int, const double*, double,
                                                const Eigen::Vector2d*) const;
 template CageState<double> BearingSystem::Cage(const double*) const;
 template RingState<double> BearingSystem::Ring(const double*) const;
+template RingState<double> BearingSystem::OuterRing(const double*) const;
 
 }  // namespace rebdyn

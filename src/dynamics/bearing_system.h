@@ -7,10 +7,12 @@
 // formulation's own workspace, never here).
 //
 // Terms and the variables each depends on (the source of the Jacobian's sparsity):
-//   ball j   : ball j, inner ring, cage       → rows of ball j, ring accelerations, cage rates
-//   lands    : cage, inner ring               → cage and ring rows
+//   ball j   : ball j, rings, cage            → rows of ball j, ring accelerations, cage rates
+//   lands    : cage, guiding ring             → cage and ring rows
 //   cage body: cage (Euler, quaternion kinematics, gravity)
-//   ring body: ring (kinematics, applied load, gravity, tilt gyroscopics)
+//   ring body: ring (kinematics, applied load, gravity, tilt gyroscopics; for a free outer ring
+//              the housing support)
+// The cage and the rings form the border [cage | inner ring | outer ring] of the state.
 #pragma once
 
 #include <Eigen/Core>
@@ -34,7 +36,9 @@ class BearingSystem {
   // carries the applied load at the start: the quasi-static displacement for full dynamics; for
   // the constrained and dae formulations the displacement at which the balls' traction-free
   // equilibrium carries it (BalancePrescribedRing). A free ring has 3 DOF, 5 when a moment is
-  // given (else its tilt is held at the misalignment).
+  // given (else its tilt is held at the misalignment). A free outer ring (5 DOF on its housing
+  // support) starts where the support carries the applied loads and the weights, with every
+  // other body translated with it (outer_ring_start()).
   BearingSystem(const BearingModel& model, FormulationKind kind, const DynamicsOptions& options,
                 const QuasiStaticSolution& start);
 
@@ -62,6 +66,13 @@ class BearingSystem {
   CageState<T> Cage(const T* y_cage) const;
   template <typename T>
   RingState<T> Ring(const T* y_ring) const;
+  // The outer ring's state (zero when it is fixed) and its race as the contact kernels see it.
+  template <typename T>
+  RingState<T> OuterRing(const T* y_outer) const;
+  template <typename T>
+  RaceKinematicState<T> OuterRace(const T* y_outer) const;
+  // Where a free outer ring starts: K⁻¹ (applied loads + weights) [m] (zero when it is fixed).
+  const Vec3<double>& outer_ring_start() const { return outer_start_; }
 
   // dy/dτ: every slice of the full formulation; the differential slices and the algebraic
   // residuals g/F* (in the x, r slots) of the dae formulation; the differential slices of the
@@ -108,17 +119,22 @@ class BearingSystem {
   std::vector<CageLandInteraction<double>> LandDiagnostics(double tau, const double* y) const;
 
  private:
+  // y_border, rate_border: the border slices [cage | inner ring | outer ring] of y and of its rates.
   template <typename T>
-  void BallTerm(int j, double tau, const T* y_ball, const T* y_cage, const T* y_ring,
-                const Eigen::Vector2d* position, T* rate_ball, T* rate_cage, T* rate_ring) const;
+  void BallTerm(int j, double tau, const T* y_ball, const T* y_border,
+                const Eigen::Vector2d* position, T* rate_ball, T* rate_border) const;
   template <typename T>
-  void BodyTerms(double tau, const T* y_cage, const T* y_ring, T* rate_cage, T* rate_ring) const;
-  // Adds a force and a moment about the body's centre (both in I) to the cage's (ring's) rates.
+  void BodyTerms(double tau, const T* y_border, T* rate_border) const;
+  // Adds a force and a moment about the body's centre (both in I) to the cage's rates, or to the
+  // inner (outer) ring's rates within the border (nothing for a ring without DOF).
   template <typename T>
   void AddCageLoad(const Vec3<T>& force, const Vec3<T>& moment, const Mat3<T>& rotation,
                    T* rate_cage) const;
   template <typename T>
-  void AddRingLoad(const Vec3<T>& force, const Vec3<T>& moment, T* rate_ring) const;
+  void AddRingLoad(bool outer, const Vec3<T>& force, const Vec3<T>& moment, T* rate_border) const;
+  // Adds a ring's derivatives (RingDerivative, physical) to its scaled rates.
+  template <typename T>
+  void AddRingRates(const RingState<T>& derivative, bool tilt, T* rate_ring) const;
   template <int N>
   void JacobianWithJets(double tau, const double* y, double* values) const;
   // body(j) for every ball on options().threads threads; an exception (the lowest ball's) is
@@ -137,6 +153,7 @@ class BearingSystem {
   double reference_speed_;
   std::vector<double> azimuth_;        // ψ_j [rad]
   RingState<double> prescribed_ring_;  // the inner ring's state when it has no DOF
+  Vec3<double> outer_start_ = Vec3<double>::Zero();
   SparsePattern pattern_;
   // Offsets into the pattern's value array of the Jacobian blocks:
   //   ball_block_[j][r (nb + border) + c]: rows of ball j, columns ball j then border;

@@ -385,13 +385,16 @@ Eigen::VectorXd TypicalStateMagnitudes(const StateLayout& l) {
   for (int k = 0; k < 3; ++k) c[CageSlice::kPosition + k] = c[CageSlice::kVelocity + k] = 1e-2;
   for (int k = 0; k < 4; ++k) c[CageSlice::kQuaternion + k] = 1.0;
   for (int k = 0; k < 3; ++k) c[CageSlice::kBodyRate + k] = 1e-1;
-  if (!l.free_ring()) return t;
-  double* r = t.data() + l.Ring();
-  for (int k = 0; k < 3; ++k) r[RingSlice::kPosition + k] = r[RingSlice::kVelocity + k] = 1e-3;
-  if (l.free_tilt()) {
-    r[RingSlice::kTilt] = r[RingSlice::kTilt + 1] = 1e-4;
-    r[RingSlice::kTiltRate] = r[RingSlice::kTiltRate + 1] = 1e-3;
-  }
+  auto ring = [&](int offset, bool tilt) {
+    double* r = t.data() + offset;
+    for (int k = 0; k < 3; ++k) r[RingSlice::kPosition + k] = r[RingSlice::kVelocity + k] = 1e-3;
+    if (tilt) {
+      r[RingSlice::kTilt] = r[RingSlice::kTilt + 1] = 1e-4;
+      r[RingSlice::kTiltRate] = r[RingSlice::kTiltRate + 1] = 1e-3;
+    }
+  };
+  if (l.free_ring()) ring(l.Ring(), l.free_tilt());
+  if (l.free_outer_ring()) ring(l.OuterRing(), true);
   return t;
 }
 

@@ -33,6 +33,7 @@ BearingObservables ObserveBearing(const BearingSystem& system, double tau, const
     o.inner_torque += d.moment_on_inner(0);
     o.inner_force += d.force_on_inner;
     o.outer_torque += d.outer.moment_on_race(0);
+    o.outer_force += d.force_on_outer;
     o.balls.push_back(d);
     o.ball_states.push_back(b);
   }
@@ -45,9 +46,12 @@ BearingObservables ObserveBearing(const BearingSystem& system, double tau, const
       o.inner_force += land.force_on_race;
     } else {
       o.outer_torque += land.moment_on_race(0);
+      o.outer_force += land.force_on_race;
     }
   }
   o.cage = system.Cage(y + l.Cage());
+  o.inner_ring = system.Ring(y + l.Ring());
+  o.outer_ring = system.OuterRing(y + l.OuterRing());
   const CageState<double>& c = o.cage;
   o.cage_angular_velocity = c.Rotation() * c.body_rate;
   const double r2 = c.position(1) * c.position(1) + c.position(2) * c.position(2);

@@ -33,6 +33,9 @@ struct BearingObservables {
   double inner_torque{0};  // moment about the axis on the inner ring: balls (+ lands) [N m]
   double outer_torque{0};  // on the outer ring [N m]
   Vec3<double> inner_force = Vec3<double>::Zero();  // contact forces on the inner ring [N]
+  Vec3<double> outer_force = Vec3<double>::Zero();  // contact forces on the outer ring [N]
+  RingState<double> inner_ring;  // its displacement and tilt (held ones for a prescribed ring)
+  RingState<double> outer_ring;  // zero for a fixed outer ring
 };
 
 // Observables at (τ, y); `positions` as for BearingSystem::BallDiagnostics.

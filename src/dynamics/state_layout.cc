@@ -4,10 +4,13 @@
 
 namespace rebdyn {
 
-StateLayout::StateLayout(FormulationKind kind, int balls, int ring_dofs)
-    : kind_(kind), balls_(balls), ring_dofs_(ring_dofs) {
+StateLayout::StateLayout(FormulationKind kind, int balls, int ring_dofs, int outer_ring_dofs)
+    : kind_(kind), balls_(balls), ring_dofs_(ring_dofs), outer_ring_dofs_(outer_ring_dofs) {
   if (ring_dofs != 0 && ring_dofs != 3 && ring_dofs != 5) {
     throw std::invalid_argument("StateLayout: the inner ring has 0, 3 or 5 degrees of freedom");
+  }
+  if (outer_ring_dofs != 0 && outer_ring_dofs != 5) {
+    throw std::invalid_argument("StateLayout: the outer ring has 0 or 5 degrees of freedom");
   }
   per_ball_ = kind == FormulationKind::kFull ? 9 : kind == FormulationKind::kDae ? 7 : 5;
 }
@@ -52,7 +55,8 @@ std::string StateLayout::Name(int index) const {
            (kind_ == FormulationKind::kFull ? kFull[k] : kReduced[k]);
   }
   if (index < Ring()) return std::string("cage.") + kCage[index - Cage()];
-  return std::string("inner_ring.") + kRing[index - Ring()];
+  if (index < OuterRing()) return std::string("inner_ring.") + kRing[index - Ring()];
+  return std::string("outer_ring.") + kRing[index - OuterRing()];
 }
 
 }  // namespace rebdyn

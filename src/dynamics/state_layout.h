@@ -14,7 +14,8 @@
 //   cage:                [p (3), v (3), q (4), ω_body (3)]                      (13)
 //   inner ring:          [p (3), v (3)] + [β (2), β̇ (2)] when the tilt is free (6 or 10);
 //                        none when its motion is prescribed (RingMotion::kPrescribed)
-// Balls come first and the cage and ring (the dense border of the Jacobian) last.
+//   outer ring:          [p (3), v (3), β (2), β̇ (2)] when it is free (10); none when fixed
+// Balls come first and the cage and rings (the dense border of the Jacobian) last.
 #pragma once
 
 #include <string>
@@ -40,7 +41,8 @@ struct CageSlice {
   static constexpr int kSize = 13;
 };
 
-// Entries within the inner-ring slice: [p (3), v (3)] and, with a free tilt, [β (2), β̇ (2)].
+// Entries within a ring slice: [p (3), v (3)] and, with a free tilt, [β (2), β̇ (2)] (the inner
+// ring's; a free outer ring always has all ten).
 struct RingSlice {
   static constexpr int kPosition = 0;  // p / L* (3)
   static constexpr int kVelocity = 3;  // v / V* (3)
@@ -51,8 +53,9 @@ struct RingSlice {
 
 class StateLayout {
  public:
-  // ring: the inner ring's degrees of freedom (0: prescribed, 3: translation, 5: and tilt).
-  StateLayout(FormulationKind kind, int balls, int ring_dofs);
+  // ring_dofs: the inner ring's degrees of freedom (0: prescribed, 3: translation, 5: and tilt);
+  // outer_ring_dofs: the outer ring's (0: fixed, 5: free).
+  StateLayout(FormulationKind kind, int balls, int ring_dofs, int outer_ring_dofs = 0);
 
   FormulationKind kind() const { return kind_; }
   int balls() const { return balls_; }
@@ -64,7 +67,10 @@ class StateLayout {
   int ring_size() const { return 2 * ring_dofs_; }
   bool free_ring() const { return ring_dofs_ > 0; }
   bool free_tilt() const { return ring_dofs_ == 5; }
-  int size() const { return Ring() + ring_size(); }
+  int OuterRing() const { return Ring() + ring_size(); }
+  int outer_ring_size() const { return 2 * outer_ring_dofs_; }
+  bool free_outer_ring() const { return outer_ring_dofs_ > 0; }
+  int size() const { return OuterRing() + outer_ring_size(); }
   // Within a ball slice: where the differential (θ, θ̇, ω) and the positional (x, r, ẋ, ṙ)
   // entries sit (−1 if the formulation has none).
   int OrbitAngle() const { return kind_ == FormulationKind::kFull ? 2 : 0; }
@@ -74,7 +80,7 @@ class StateLayout {
   int Radial() const;  // r
   int AxialRate() const { return kind_ == FormulationKind::kFull ? 3 : -1; }
   int RadialRate() const { return kind_ == FormulationKind::kFull ? 4 : -1; }
-  // Entries of the cage and ring (the border of the Jacobian) [-].
+  // Entries of the cage and rings (the border of the Jacobian) [-].
   int border_size() const { return size() - Cage(); }
   // 1 for differential entries, 0 for algebraic ones (IDASetId).
   std::vector<double> DifferentialIds() const;
@@ -84,6 +90,7 @@ class StateLayout {
   FormulationKind kind_;
   int balls_;
   int ring_dofs_;
+  int outer_ring_dofs_;
   int per_ball_;
 };
 

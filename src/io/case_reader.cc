@@ -190,6 +190,31 @@ void ReadOperating(MapReader r, OperatingConditions* o) {
       r.Choice("inner_ring_motion", {"free", "prescribed"}, "free") == "prescribed"
           ? RingMotion::kPrescribed
           : RingMotion::kFree;
+  o->outer_ring_motion =
+      r.Choice("outer_ring_motion", {"fixed", "free"}, "fixed") == "free" ? OuterRingMotion::kFree
+                                                                         : OuterRingMotion::kFixed;
+  if (o->outer_ring_motion == OuterRingMotion::kFree && !r.Has("outer_ring_support")) {
+    // The housing support (docs/physics.md §10.4): with a free outer ring nothing else carries
+    // the load to ground, so it has no default.
+    r.problems()->Add(r.KeyMark("outer_ring_motion"),
+                      r.path() +
+                          ".outer_ring_support is required with outer_ring_motion: free: "
+                          "{axial_stiffness [N/m], radial_stiffness [N/m], tilt_stiffness "
+                          "[N m/rad], damping_ratio [-]} of the housing that carries the load");
+  } else if (o->outer_ring_motion == OuterRingMotion::kFree) {
+    MapReader h = r.Section("outer_ring_support");
+    RingSupport& s = o->outer_ring_support;
+    s.axial_stiffness = h.Number("axial_stiffness", "N/m", Range::Closed(1e5, 1e13));
+    s.radial_stiffness = h.Number("radial_stiffness", "N/m", Range::Closed(1e5, 1e13));
+    s.tilt_stiffness = h.Number("tilt_stiffness", "N m/rad", Range::Closed(1e2, 1e11));
+    s.damping_ratio = h.Number("damping_ratio", "-", Range::Closed(0.0, 2.0));
+  } else if (r.Has("outer_ring_support")) {
+    r.Accept("outer_ring_support");
+    r.problems()->Add(r.KeyMark("outer_ring_support"),
+                      r.path() +
+                          ".outer_ring_support is read only with outer_ring_motion: free (a "
+                          "fixed outer ring has no support to give)");
+  }
   o->inner_speed = r.Number("inner_speed_rpm", "rpm", kSpeedRpm, {}, kRpmToRadPerS);
   o->outer_speed = r.Number("outer_speed_rpm", "rpm", kSpeedRpm, 0.0, kRpmToRadPerS);
   // operating.temperature (DESIGN.md §6's case format) is range-checked and kept for that

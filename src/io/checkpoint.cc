@@ -149,7 +149,9 @@ std::string CaseTextHash(std::string_view text) {
 std::string DescribeStateLayout(const StateLayout& layout) {
   return std::to_string(layout.balls()) + " balls x " + std::to_string(layout.per_ball()) +
          ", cage " + std::to_string(StateLayout::kCageSize) + ", inner ring " +
-         std::to_string(layout.ring_size());
+         std::to_string(layout.ring_size()) +
+         (layout.free_outer_ring() ? ", outer ring " + std::to_string(layout.outer_ring_size())
+                                   : std::string());
 }
 
 const char* RebdynVersion() { return REBDYN_VERSION; }

@@ -907,6 +907,20 @@ TimeSeriesSchema RunOutputSchema(int ball_count, RunChannels* ids) {
                                "N",
                                "sum of the ball and cage/land forces on the inner ring",
                                {"x", "y", "z"}});
+  r.outer_ring_force = s.Add(C{"bearing/outer_ring_force",
+                               "N",
+                               "sum of the ball and cage/land forces on the outer ring",
+                               {"x", "y", "z"}});
+  r.inner_ring_position = s.Add(C{"inner_ring/position",
+                                  "m",
+                                  "inner-ring displacement from the concentric position",
+                                  {"x", "y", "z"}});
+  r.inner_ring_tilt = s.Add(C{"inner_ring/tilt", "rad", "inner-ring tilt", {"y", "z"}});
+  r.outer_ring_position = s.Add(C{"outer_ring/position",
+                                  "m",
+                                  "outer-ring displacement (0 when it is fixed)",
+                                  {"x", "y", "z"}});
+  r.outer_ring_tilt = s.Add(C{"outer_ring/tilt", "rad", "outer-ring tilt", {"y", "z"}});
   r.power_loss = s.Add(C::Scalar("bearing/power_loss", "W", "bearing power loss"));
   r.power_loss_by_interaction = s.Add(C{"bearing/power_loss_by_interaction",
                                         "W",

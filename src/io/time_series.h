@@ -277,6 +277,14 @@ struct RunChannels {
   ChannelId inner_ring_force;    // bearing/inner_ring_force [N], columns x, y, z: contact
                                  // forces on the inner ring (for a prescribed ring, minus the
                                  // force that holds it: the seed's "APPLIED PARAMETERS")
+  ChannelId outer_ring_force;    // bearing/outer_ring_force [N], columns x, y, z: contact forces
+                                 // on the outer ring (what its housing carries)
+  // The rings' poses (docs/physics.md §10.4): displacement from the concentric position
+  // and tilt; held values for a prescribed inner ring, zero for a fixed outer ring.
+  ChannelId inner_ring_position;  // inner_ring/position [m], columns x, y, z
+  ChannelId inner_ring_tilt;      // inner_ring/tilt [rad], columns y, z
+  ChannelId outer_ring_position;  // outer_ring/position [m], columns x, y, z
+  ChannelId outer_ring_tilt;      // outer_ring/tilt [rad], columns y, z
   ChannelId power_loss;          // bearing/power_loss [W]
   ChannelId power_loss_by_interaction;  // bearing/power_loss_by_interaction [W], columns race,
                                         // pocket, drag, land

@@ -69,8 +69,25 @@ struct LubricationSettings {
 //     accelerations 0, loads blank); the contact forces on it are then reactions.
 enum class RingMotion { kFree, kPrescribed };
 
+// Motion of the outer ring (docs/physics.md §10.4): fixed in place (the seed's, and the default),
+// or free in 5 DOF (translation and tilt; spinning at outer_speed about its own axis) on a housing
+// support, a linear spring and damper on each DOF that carries the bearing's load to ground.
+enum class OuterRingMotion { kFixed, kFree };
+
+// The housing support of a free outer ring: force −K p − C ṗ with K = diag(k_a, k_r, k_r) and
+// moment −k_t β − c_t β̇; each damping coefficient is c = 2 ζ √(k m) on the DOF's own mass or
+// transverse inertia.
+struct RingSupport {
+  double axial_stiffness{};   // k_a [N/m]
+  double radial_stiffness{};  // k_r [N/m]
+  double tilt_stiffness{};    // k_t [N m/rad]
+  double damping_ratio{};     // ζ [-]
+};
+
 struct OperatingConditions {
   RingMotion inner_ring_motion{RingMotion::kFree};
+  OuterRingMotion outer_ring_motion{OuterRingMotion::kFixed};
+  RingSupport outer_ring_support;  // read when outer_ring_motion is kFree
   double axial_load{};              // F_a on the inner ring, +x [N]
   double radial_load{};             // F_r on the inner ring, +z [N]
   double moment{};                  // tilting moment about y when the tilt is free [N m]

@@ -13,7 +13,9 @@
 //   q̇ = ½ q ⊗ (0, ω) − k (|q|² − 1) q (Baumgarte term keeps |q| = 1; R is built from q/|q|).
 // Inner ring (§10.4): m a = F_applied + ΣF + m g, spin prescribed (ω_i about its axis); tilt
 // β = (β_y, β_z) for a free tilt: I_t β̈_y + I_p ω_i β̇_z = M_y, I_t β̈_z − I_p ω_i β̇_y = M_z
-// (small tilts; I_p, I_t polar and transverse inertias). The outer ring is fixed.
+// (small tilts; I_p, I_t polar and transverse inertias). The outer ring (§10.4) is fixed, or free
+// in 5 DOF on a housing support: m a = ΣF − K p − C ṗ + m g, and the tilt equations above at the
+// outer-ring speed with the support's moment −k_t β − c_t β̇.
 #pragma once
 
 #include <Eigen/Core>
@@ -77,6 +79,8 @@ struct BallDynamics {
   BallState<T> derivative;                    // d/dt of every ball state
   Vec3<T> force_on_inner = Vec3<T>::Zero();   // [N]
   Vec3<T> moment_on_inner = Vec3<T>::Zero();  // about the inner-ring centre [N m]
+  Vec3<T> force_on_outer = Vec3<T>::Zero();   // [N]
+  Vec3<T> moment_on_outer = Vec3<T>::Zero();  // about the outer-ring centre [N m]
   Vec3<T> force_on_cage = Vec3<T>::Zero();    // [N]
   Vec3<T> moment_on_cage = Vec3<T>::Zero();   // about the cage centre [N m]
   Vec3<T> force = Vec3<T>::Zero();            // total on the ball, (e_1, e_r, e_θ) [N]
@@ -154,6 +158,8 @@ BallDynamics<T> EvaluateBall(const BearingModel& model, const DynamicsOptions& o
   Vec3<T> moment = out.inner.moment_on_ball + out.outer.moment_on_ball;
   out.force_on_inner = out.inner.force_on_race;
   out.moment_on_inner = out.inner.moment_on_race;
+  out.force_on_outer = out.outer.force_on_race;
+  out.moment_on_outer = out.outer.moment_on_race;
   if (options.cage_interactions) {
     out.pocket = EvaluateBallCage(model.ball_cage(), pocket_azimuth, k, cage);
     force += out.pocket.force_on_ball;
@@ -231,31 +237,45 @@ CageState<T> CageDerivative(const BearingModel& model, const DynamicsOptions& op
   return d;
 }
 
-// Inner-ring derivatives from the total force [N] and moment about its centre [N m] the balls
-// and the cage exert, under the applied loads and at the spin of `op` (the operating point at
-// the time, docs/physics.md §10.7); `free_tilt` selects the 5-DOF ring (else the tilt is held).
+// A ring's derivatives (the inner ring, a free outer ring: docs/physics.md §10.4) from the
+// force [N] and moment about its centre [N m] on it besides those the balls and the cage exert
+// (which the formulations add to the rates themselves), spinning at `speed` [rad/s] about its
+// axis; `free_tilt` selects the 5-DOF ring (else the tilt is held).
 template <typename T>
 RingState<T> RingDerivative(const BearingModel& model, const DynamicsOptions& options,
-                            const OperatingPoint& op, const RingState<T>& ring,
+                            const RigidBodyInertia& b, double speed, const RingState<T>& ring,
                             const Vec3<T>& force, const Vec3<T>& moment, bool free_tilt) {
-  const BearingCase& in = model.input();
-  const RigidBodyInertia& b = in.inner_race;
   RingState<T> d;
   d.position = ring.velocity;
-  Vec3<T> f = force + Vec3<T>(T(op.axial_load), T(0), T(op.radial_load));
+  Vec3<T> f = force;
   if (options.gravity) {
-    const auto& g = in.operating.gravity;
+    const auto& g = model.input().operating.gravity;
     f += b.mass * Vec3<T>(T(g[0]), T(g[1]), T(g[2]));
   }
   d.velocity = f / b.mass;
   if (free_tilt) {
-    const double wi = op.inner_speed;
-    const T my = moment(1) + T(in.operating.moment);
     d.tilt = ring.tilt_rate;
-    d.tilt_rate(0) = (my - b.axial_inertia * wi * ring.tilt_rate(1)) / b.transverse_inertia;
-    d.tilt_rate(1) = (moment(2) + b.axial_inertia * wi * ring.tilt_rate(0)) / b.transverse_inertia;
+    d.tilt_rate(0) = (moment(1) - b.axial_inertia * speed * ring.tilt_rate(1)) / b.transverse_inertia;
+    d.tilt_rate(1) = (moment(2) + b.axial_inertia * speed * ring.tilt_rate(0)) / b.transverse_inertia;
   }
   return d;
+}
+
+// The housing support's force [N] and moment [N m] on a free outer ring (docs/physics.md §10.4):
+// −K p − C ṗ and −k_t β − c_t β̇, c = 2 ζ √(k m) per DOF.
+template <typename T>
+void OuterRingSupportLoad(const BearingCase& in, const RingState<T>& ring, Vec3<T>* force,
+                          Vec3<T>* moment) {
+  const RingSupport& s = in.operating.outer_ring_support;
+  const RigidBodyInertia& b = in.outer_race;
+  const double ca = 2.0 * s.damping_ratio * std::sqrt(s.axial_stiffness * b.mass);
+  const double cr = 2.0 * s.damping_ratio * std::sqrt(s.radial_stiffness * b.mass);
+  const double ct = 2.0 * s.damping_ratio * std::sqrt(s.tilt_stiffness * b.transverse_inertia);
+  *force = Vec3<T>(-s.axial_stiffness * ring.position(0) - ca * ring.velocity(0),
+                   -s.radial_stiffness * ring.position(1) - cr * ring.velocity(1),
+                   -s.radial_stiffness * ring.position(2) - cr * ring.velocity(2));
+  *moment = Vec3<T>(T(0), -s.tilt_stiffness * ring.tilt(0) - ct * ring.tilt_rate(0),
+                    -s.tilt_stiffness * ring.tilt(1) - ct * ring.tilt_rate(1));
 }
 
 }  // namespace rebdyn

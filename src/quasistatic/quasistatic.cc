@@ -241,7 +241,7 @@ BallTerms<T> QuasiStaticProblem::Ball(int j, const T* ring, const T* ball,
   RingState<T> ring_state;
   ring_state.position << ring[0], ring[1], ring[2];
   ring_state.tilt << ring[3], ring[4];
-  const RaceKinematicState<T> inner_race = InnerRaceKinematics(ring_state, inner_speed());
+  const RaceKinematicState<T> inner_race = RaceKinematics(ring_state, inner_speed());
   const RaceKinematicState<T> outer_race = OuterRaceKinematics<T>(outer_speed());
 
   BallKinematicState<T> state;

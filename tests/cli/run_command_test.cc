@@ -84,6 +84,50 @@ INSTANTIATE_TEST_SUITE_P(EveryFormulation, ResumeTest,
                            return std::string(info.param.first) + "_" + info.param.second;
                          });
 
+// The engine case with its outer ring free on a housing support (docs/physics.md §10.4): the run
+// starts the ring where the support carries the load, K⁻¹F ≈ (90, 0, 22.5) µm; on average its
+// support carries what the balls put on it; a resumed run is bit-identical to an uninterrupted
+// one.
+TEST(RunCommand, FreeOuterRingCarriesTheLoadToItsSupportAndResumesBitIdentically) {
+  const fs::path dir = FastCase(
+      "inner_ring_motion: prescribed",
+      "inner_ring_motion: prescribed\n  outer_ring_motion: free\n  outer_ring_support: "
+      "{axial_stiffness: 2.0e8, radial_stiffness: 2.0e8, tilt_stiffness: 2.0e6, "
+      "damping_ratio: 0.05}");
+  const std::string c = (dir / "case.yaml").string();
+  const std::string common = " --formulation dae --checkpoint-every 1 --no-progress";
+  const auto a = RunRebdyn("run " + c + " --revs 3" + common + " --out " + (dir / "a").string());
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  ASSERT_EQ(
+      RunRebdyn("run " + c + " --revs 2" + common + " --out " + (dir / "b").string()).exit_code, 0);
+  const auto resumed =
+      RunRebdyn("run " + c + " --revs 3" + common + " --resume " + (dir / "b").string());
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  ExpectIdentical(dir / "a", dir / "b");
+  EXPECT_EQ(ReadText(dir / "a" / "checkpoint.json"), ReadText(dir / "b" / "checkpoint.json"));
+  ExpectSameSummary(dir / "a", dir / "b");
+  EXPECT_NE(ReadText(dir / "a" / "run.log").find("outer ring free on its housing support"),
+            std::string::npos);
+  const rebdyn::TimeSeriesData d = rebdyn::ReadTimeSeries(dir / "a" / rebdyn::kTimeSeriesFileName);
+  const auto& position = d.Channel("outer_ring/position");
+  const auto& force = d.Channel("bearing/outer_ring_force");
+  const double k = 2.0e8;  // N/m
+  // Over the run the ring's mean acceleration and velocity vanish, so its support's mean force
+  // K p̄ is the mean load the balls put on it (±1 %); that load is the applied one within 10 %
+  // (the prescribed inner ring's reaction varies with the balls' and the cage's dynamics: the
+  // same case with a fixed outer ring gives 16 990 N and 4756 N).
+  const double applied[3] = {18000.0, 0.0, 4500.0};  // N
+  for (int j = 0; j < 3; j += 2) {
+    double p = 0, f = 0;
+    for (std::int64_t i = 0; i < d.rows(); ++i) {
+      p += position.at(i, j) / static_cast<double>(d.rows());
+      f += force.at(i, j) / static_cast<double>(d.rows());
+    }
+    EXPECT_NEAR(k * p, f, 0.01 * f) << j;
+    EXPECT_NEAR(f, applied[j], 0.1 * applied[j]) << j;
+  }
+}
+
 // The engine case under a schedule of the inner-ring speed (docs/contracts.md "Operating
 // schedule"): a ramp 20 000 → 21 000 rpm over 0.7 revolutions (a kink between output rows), held
 // to revolution 1, a step to 20 500 rpm there (on a segment boundary) and a ramp down to 20 000 rpm

@@ -25,13 +25,20 @@ struct BearingSetup {
   QuasiStaticSolution qs;
 };
 
+// A housing support for a free outer ring: 200 N/µm radial and axial (ω_n ≈ 9.3e3 rad/s on the
+// 2.329 kg ring, below the ball/race contact frequencies), 2e6 N m/rad in tilt.
+RingSupport Housing(double damping_ratio) { return {2e8, 2e8, 2e6, damping_ratio}; }
+
 // The engine bearing (optionally modified), its model and quasi-static solution; the case's
-// inner ring is prescribed (the seed's dynamic mode).
+// inner ring is prescribed (the seed's dynamic mode) and its outer ring fixed.
 BearingSetup Make(double axial, double radial, double speed_rpm, ModelOptions mo,
-                  QuasiStaticOptions qo = {}, RingMotion ring = RingMotion::kPrescribed) {
+                  QuasiStaticOptions qo = {}, RingMotion ring = RingMotion::kPrescribed,
+                  OuterRingMotion outer = OuterRingMotion::kFixed, double support_damping = 0.1) {
   BearingSetup s;
   s.c = ReadCaseFile(kCase);
   s.c.operating.inner_ring_motion = ring;
+  s.c.operating.outer_ring_motion = outer;
+  s.c.operating.outer_ring_support = Housing(support_damping);
   s.c.operating.axial_load = axial;
   s.c.operating.radial_load = radial;
   s.c.operating.inner_speed = speed_rpm * kRpm;
@@ -52,12 +59,19 @@ ModelOptions Coarse() {
   return mo;
 }
 
-class BearingSystemRing : public ::testing::TestWithParam<RingMotion> {};
+struct Rings {
+  RingMotion inner;
+  OuterRingMotion outer;
+};
+
+class BearingSystemRing : public ::testing::TestWithParam<Rings> {};
 
 TEST_P(BearingSystemRing, JacobianMatchesFiniteDifferences) {
-  const BearingSetup s = Make(18000, 4500, 20000, Coarse(), {}, GetParam());
+  const BearingSetup s =
+      Make(18000, 4500, 20000, Coarse(), {}, GetParam().inner, GetParam().outer);
   const BearingSystem sys(*s.model, FormulationKind::kFull, DynamicsOptions{}, s.qs);
-  ASSERT_EQ(sys.layout().ring_size(), GetParam() == RingMotion::kFree ? 6 : 0);
+  ASSERT_EQ(sys.layout().ring_size(), GetParam().inner == RingMotion::kFree ? 6 : 0);
+  ASSERT_EQ(sys.layout().outer_ring_size(), GetParam().outer == OuterRingMotion::kFree ? 10 : 0);
   const Eigen::VectorXd y = sys.InitialState(s.qs);
   const int n = sys.layout().size();
   std::vector<double> values(sys.jacobian_pattern().nonzeros());
@@ -119,6 +133,15 @@ double Energy(const BearingSystem& sys, double tau, const Eigen::VectorXd& y) {
   const Vec3<double> applied(in.operating.axial_load, 0.0, in.operating.radial_load);
   e += 0.5 * in.inner_race.mass * ring.velocity.squaredNorm() -
        (in.inner_race.mass * g + applied).dot(ring.position);
+  // A free outer ring: kinetic energy, its weight and the housing springs.
+  const RingState<double> outer = sys.OuterRing(y.data() + l.OuterRing());
+  const RigidBodyInertia& ob = in.outer_race;
+  const RingSupport& k = in.operating.outer_ring_support;
+  e += 0.5 * ob.mass * outer.velocity.squaredNorm() +
+       0.5 * ob.transverse_inertia * outer.tilt_rate.squaredNorm() - ob.mass * g.dot(outer.position) +
+       0.5 * k.axial_stiffness * outer.position(0) * outer.position(0) +
+       0.5 * k.radial_stiffness * outer.position.tail<2>().squaredNorm() +
+       0.5 * k.tilt_stiffness * outer.tilt.squaredNorm();
   return e;
 }
 
@@ -129,7 +152,7 @@ TEST_P(BearingSystemRing, EnergyIsConservedWithoutDissipation) {
   mo.freeze_hertz_constants = true;
   QuasiStaticOptions qo;
   qo.speed_hypothesis = SpeedHypothesis::kOuterRaceControl;
-  BearingSetup s = Make(18000, 4500, 20000, mo, qo, GetParam());
+  BearingSetup s = Make(18000, 4500, 20000, mo, qo, GetParam().inner, GetParam().outer, 0.0);
   DynamicsOptions dop;
   dop.ball_drag = false;
   dop.cage_interactions = false;
@@ -138,6 +161,13 @@ TEST_P(BearingSystemRing, EnergyIsConservedWithoutDissipation) {
   Eigen::VectorXd y = sys.InitialState(s.qs);
   // Kick the balls so that they vibrate against the races (contact periods ≈ 1e-4 s).
   for (int j = 0; j < sys.layout().balls(); ++j) y(sys.layout().Ball(j) + sys.layout().AxialRate()) = 1e-3;
+  // A free outer ring rocks and shakes on its support and the balls (tilt ≈ 1e-5 rad).
+  if (sys.layout().free_outer_ring()) {
+    const int o = sys.layout().OuterRing();
+    y(o + RingSlice::kTiltRate) = 0.2 * sys.scales().time;
+    y(o + RingSlice::kTiltRate + 1) = -0.1 * sys.scales().time;
+    y(o + RingSlice::kVelocity + 1) = 1e-3 / sys.scales().velocity;
+  }
   IntegratorOptions io;
   io.rtol = 1e-10;
   io.atol = 1e-10 * TypicalStateMagnitudes(sys.layout());
@@ -158,11 +188,86 @@ TEST_P(BearingSystemRing, EnergyIsConservedWithoutDissipation) {
   EXPECT_LT(worst, 1e-5 * potential) << "E0 = " << e0 << " J, contact energy " << potential;
 }
 
-INSTANTIATE_TEST_SUITE_P(InnerRing, BearingSystemRing,
-                         ::testing::Values(RingMotion::kFree, RingMotion::kPrescribed),
-                         [](const auto& info) {
-                           return info.param == RingMotion::kFree ? "Free" : "Prescribed";
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Rings, BearingSystemRing,
+    ::testing::Values(Rings{RingMotion::kFree, OuterRingMotion::kFixed},
+                      Rings{RingMotion::kPrescribed, OuterRingMotion::kFixed},
+                      Rings{RingMotion::kFree, OuterRingMotion::kFree},
+                      Rings{RingMotion::kPrescribed, OuterRingMotion::kFree}),
+    [](const auto& info) {
+      return std::string(info.param.inner == RingMotion::kFree ? "Free" : "Prescribed") +
+             (info.param.outer == OuterRingMotion::kFree ? "InnerFreeOuter" : "InnerFixedOuter");
+    });
+
+// A free outer ring starts where its housing support carries the applied load, p = K⁻¹F, with
+// every body translated by p: the contact forces are those of the fixed-outer start, so the inner
+// ring's and the cage's accelerations are the same to round-off, and the momentum rates of all
+// bodies sum to the external forces, here zero (the support cancels the load).
+TEST(BearingSystem, FreeOuterRingStartsWhereItsSupportCarriesTheLoad) {
+  const double axial = 18000, radial = 4500;
+  const BearingSetup fixed_setup = Make(axial, radial, 20000, Coarse(), {}, RingMotion::kFree);
+  const BearingSetup free_setup = Make(axial, radial, 20000, Coarse(), {}, RingMotion::kFree,
+                                       OuterRingMotion::kFree);
+  DynamicsOptions dop;
+  dop.gravity = false;
+  dop.ball_drag = false;
+  const BearingSystem fixed(*fixed_setup.model, FormulationKind::kFull, dop, fixed_setup.qs);
+  const BearingSystem free(*free_setup.model, FormulationKind::kFull, dop, free_setup.qs);
+  const RingSupport k = Housing(0.1);
+  EXPECT_DOUBLE_EQ(free.outer_ring_start()(0), axial / k.axial_stiffness);
+  EXPECT_EQ(free.outer_ring_start()(1), 0.0);
+  EXPECT_DOUBLE_EQ(free.outer_ring_start()(2), radial / k.radial_stiffness);
+  const Eigen::VectorXd ya = fixed.InitialState(fixed_setup.qs);
+  const Eigen::VectorXd yb = free.InitialState(free_setup.qs);
+  Eigen::VectorXd fa(ya.size()), fb(yb.size());
+  fixed.Rhs(0.0, ya.data(), nullptr, fa.data());
+  free.Rhs(0.0, yb.data(), nullptr, fb.data());
+  const StateLayout& la = fixed.layout();
+  const StateLayout& lb = free.layout();
+  const Scales& sc = free.scales();
+  // Every body moved by p: the cage, the inner ring, the outer ring.
+  const Vec3<double> p = free.outer_ring_start();
+  EXPECT_NEAR((free.Cage(yb.data() + lb.Cage()).position - p).norm(), 0.0, 1e-18);
+  EXPECT_NEAR((free.Ring(yb.data() + lb.Ring()).position -
+               fixed.Ring(ya.data() + la.Ring()).position - p)
+                  .norm(),
+              0.0, 1e-18);
+  // Accelerations [m/s²] of the inner ring and the cage, physical.
+  const double to_acceleration = sc.velocity / sc.time;
+  const double ring_scale = (axial + radial) / free_setup.c.inner_race.mass;
+  for (int k3 = 0; k3 < 3; ++k3) {
+    const double a = fa(la.Ring() + RingSlice::kVelocity + k3) * to_acceleration;
+    const double b = fb(lb.Ring() + RingSlice::kVelocity + k3) * to_acceleration;
+    EXPECT_NEAR(a, b, 1e-7 * ring_scale) << "inner ring " << k3;
+    const double ca = fa(la.Cage() + CageSlice::kVelocity + k3) * to_acceleration;
+    const double cb = fb(lb.Cage() + CageSlice::kVelocity + k3) * to_acceleration;
+    EXPECT_NEAR(ca, cb, 1e-6 * std::max(1.0, std::fabs(ca))) << "cage " << k3;
+  }
+  // Momentum: with p = K⁻¹F the support cancels the applied load, so the bodies' momentum rates
+  // sum to zero (no drag, no gravity: every other force is internal). The balls' net force at
+  // the quasi-static start (tangential, 20–34 N a ball) is what the outer ring feels.
+  const double m_o = free_setup.c.outer_race.mass;
+  Vec3<double> momentum_rate = Vec3<double>::Zero(), balls = Vec3<double>::Zero();
+  for (int j = 0; j < lb.balls(); ++j) {
+    const BallDynamics<double> d = free.BallDiagnostics(j, 0.0, yb.data());
+    const BallState<double> b = free.Ball(j, yb.data() + lb.Ball(j), 0.0);
+    const double c = std::cos(b.orbit_angle), sn = std::sin(b.orbit_angle);
+    balls += d.force(0) * Vec3<double>::UnitX() + d.force(1) * Vec3<double>(0.0, c, sn) +
+             d.force(2) * Vec3<double>(0.0, -sn, c);
+  }
+  for (int k3 = 0; k3 < 3; ++k3) {
+    momentum_rate(k3) =
+        balls(k3) +
+        (m_o * fb(lb.OuterRing() + RingSlice::kVelocity + k3) +
+         free_setup.c.inner_race.mass * fb(lb.Ring() + RingSlice::kVelocity + k3) +
+         free_setup.c.cage_body.mass * fb(lb.Cage() + CageSlice::kVelocity + k3)) *
+            to_acceleration;
+  }
+  EXPECT_LT(momentum_rate.norm(), 1e-9 * (axial + radial)) << momentum_rate.transpose();
+  EXPECT_GT(balls.norm(), 1.0);  // the check is not empty
+  // Its positions do not move at the start (at rest), its tilts neither.
+  for (int k3 = 0; k3 < 3; ++k3) EXPECT_EQ(fb(lb.OuterRing() + RingSlice::kPosition + k3), 0.0);
+}
 
 // The cage's external force F at a point p fixed in I: the cage's rates differ from those without
 // it by exactly F/m_c and R^T((p − r_c) × F)/I (every other term is the same), and the Jacobian of

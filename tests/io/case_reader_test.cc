@@ -112,6 +112,39 @@ TEST(CaseReader, UnbalanceLoadNeedsAFreeRing) {
   EXPECT_NEAR(c.operating.unbalance_phase, std::numbers::pi / 2, 1e-15);
 }
 
+// A free outer ring needs its housing support (nothing else carries the load to ground); the
+// support is read only for a free ring; each value names its key, unit and range.
+TEST(CaseReader, FreeOuterRingNeedsItsSupport) {
+  const std::string at = "inner_ring_motion: prescribed";
+  auto problems = Problems(MutatedCase("outer_nosupport", at, at + "\n  outer_ring_motion: free"));
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_TRUE(Contains(problems[0], "operating.outer_ring_support")) << problems[0];
+  const std::string support =
+      "\n  outer_ring_support: {axial_stiffness: 3.0e8, radial_stiffness: 2.0e8, "
+      "tilt_stiffness: 2.0e6, damping_ratio: 0.05}";
+  problems = Problems(MutatedCase("outer_fixed_support", at, at + support));
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_TRUE(Contains(problems[0], "operating.outer_ring_support is read only with "
+                                    "outer_ring_motion: free"))
+      << problems[0];
+  problems = Problems(MutatedCase(
+      "outer_soft", at,
+      at + "\n  outer_ring_motion: free" +
+          std::regex_replace(support, std::regex("radial_stiffness: 2.0e8"),
+                             "radial_stiffness: 10")));
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_TRUE(Contains(problems[0], "operating.outer_ring_support.radial_stiffness")) << problems[0];
+  EXPECT_TRUE(Contains(problems[0], "N/m")) << problems[0];
+  const BearingCase c =
+      ReadCaseFile(MutatedCase("outer_free", at, at + "\n  outer_ring_motion: free" + support));
+  EXPECT_EQ(c.operating.outer_ring_motion, OuterRingMotion::kFree);
+  EXPECT_EQ(c.operating.outer_ring_support.axial_stiffness, 3.0e8);
+  EXPECT_EQ(c.operating.outer_ring_support.radial_stiffness, 2.0e8);
+  EXPECT_EQ(c.operating.outer_ring_support.tilt_stiffness, 2.0e6);
+  EXPECT_EQ(c.operating.outer_ring_support.damping_ratio, 0.05);
+  EXPECT_EQ(ReadCaseFile(kCase).operating.outer_ring_motion, OuterRingMotion::kFixed);
+}
+
 // The engine case (20 000 rpm, 18 000 N / 4500 N) with `schedule` appended and `ring` for its
 // inner_ring_motion.
 std::string ScheduledCase(const std::string& name, const std::string& schedule,
