@@ -91,8 +91,10 @@ void TractionValue(const BallRaceConstants& k, const RaceContactConstants& race,
   const Eigen::Index strips = static_cast<Eigen::Index>(quad.strip_abscissa.size());
   const Eigen::Index points = static_cast<Eigen::Index>(quad.point_abscissa.size());
   const Eigen::Index n = strips * points;
-  // Offsets o = P − P0 and normals ν (ν_x = 0) of the points.
-  thread_local Array oy, oz, ny, nz;
+  // Offsets o = P − P0 and normals ν (ν_x = 0) of the points, and the per-point terms below:
+  // per-thread buffers, so that a call allocates nothing once they have the quadrature's size.
+  thread_local Array oy, oz, ny, nz, ox, rx, ry, rz, normal_raw, sy, sz, slip2, slip_speed,
+      pressure, kappa, d_load, f;
   oy.resize(n), oz.resize(n), ny.resize(n), nz.resize(n);
   for (Eigen::Index i = 0; i < strips; ++i) {
     const StripSurface strip = StripAt(k, race, a, quad.strip_abscissa[i]);
@@ -101,24 +103,26 @@ void TractionValue(const BallRaceConstants& k, const RaceContactConstants& race,
     ny.segment(i * points, points).setConstant(strip.normal(1));
     nz.segment(i * points, points).setConstant(strip.normal(2));
   }
-  const Array ox = b * Map(quad.rolling_shape.data(), n);
+  ox = b * Map(quad.rolling_shape.data(), n);
   // Δv = Π (Δv0 + Δω × o).
   const double wx = x[3], wy = x[4], wz = x[5];
-  const Array rx = x[0] + wy * oz - wz * oy;
-  const Array ry = x[1] + wz * ox - wx * oz;
-  const Array rz = x[2] + wx * oy - wy * ox;
-  const Array normal_raw = ny * ry + nz * rz;
-  const Array sy = ry - ny * normal_raw;
-  const Array sz = rz - nz * normal_raw;
-  const Array slip2 = rx.square() + sy.square() + sz.square();
+  rx = x[0] + wy * oz - wz * oy;
+  ry = x[1] + wz * ox - wx * oz;
+  rz = x[2] + wx * oy - wy * ox;
+  normal_raw = ny * ry + nz * rz;
+  sy = ry - ny * normal_raw;
+  sz = rz - nz * normal_raw;
+  slip2 = rx.square() + sy.square() + sz.square();
   const double eps = k.options.slip_regularization;
-  const Array slip_speed = (slip2 + eps * eps).sqrt();
-  const Array pressure = MeanPressure(lub) ? Array::Constant(n, p_max * 2.0 / 3.0).eval()
-                                       : (p_max * Map(quad.pressure_shape.data(), n)).eval();
-  Array kappa;
+  slip_speed = (slip2 + eps * eps).sqrt();
+  if (MeanPressure(lub)) {
+    pressure.setConstant(n, p_max * 2.0 / 3.0);
+  } else {
+    pressure = p_max * Map(quad.pressure_shape.data(), n);
+  }
   law.Coefficients(slip_speed, pressure, &kappa);
-  const Array d_load = (p_max * a * b) * Map(quad.load_weight.data(), n);
-  const Array f = kappa * d_load / slip_speed;  // dF = −f Δv
+  d_load = (p_max * a * b) * Map(quad.load_weight.data(), n);
+  f = kappa * d_load / slip_speed;  // dF = −f Δv
   value[0] = -(f * rx).sum();
   value[1] = -(f * sy).sum();
   value[2] = -(f * sz).sum();

@@ -58,13 +58,14 @@ namespace lubrication_internal {
 // sqrt, which the compiler vectorises). asinh x = log1p(y), y = x + x²/(1 + q), with log1p by
 // Kahan's identity log1p(y) = log(u) y/(u − 1), u = fl(1 + y) (exact to a few ulp; y where
 // u = 1); entries above 1e8 use ln(2x) + 1/(4x²) (avoids x² overflow).
+// Per-thread buffers: a call allocates nothing once they have the size of x.
 template <typename ArrayX>
 void AsinhOverRoot(const ArrayX& x, Eigen::ArrayXd* ratio, Eigen::ArrayXd* root) {
+  thread_local Eigen::ArrayXd y, u;
   *root = (1.0 + x.square()).sqrt();
-  const Eigen::ArrayXd y = x + x.square() / (1.0 + *root);
-  const Eigen::ArrayXd u = 1.0 + y;
-  const Eigen::ArrayXd asinh = (u == 1.0).select(y, u.log() * y / (u - 1.0));
-  *ratio = asinh / *root;
+  y = x + x.square() / (1.0 + *root);
+  u = 1.0 + y;
+  *ratio = (u == 1.0).select(y, u.log() * y / (u - 1.0)) / *root;
   for (Eigen::Index i = 0; i < x.size(); ++i) {
     if (x(i) > 1e8) (*ratio)(i) = (std::log(2.0 * x(i)) + 0.25 / (x(i) * x(i))) / (*root)(i);
   }
@@ -178,10 +179,10 @@ class Code3ContactLaw {
                     Eigen::ArrayXd* coefficient) const
     requires std::is_same_v<T, double>
   {
-    const Eigen::ArrayXd root_eta = root_viscosity_ * (half_pressure_coefficient_ * pressure).exp();
-    Eigen::ArrayXd ratio, root;
-    lubrication_internal::AsinhOverRoot((slip_factor_ * slip_speed * root_eta).eval(), &ratio,
-                                        &root);
+    thread_local Eigen::ArrayXd root_eta, x, ratio, root;  // per-thread: no allocation per call
+    root_eta = root_viscosity_ * (half_pressure_coefficient_ * pressure).exp();
+    x = slip_factor_ * slip_speed * root_eta;
+    lubrication_internal::AsinhOverRoot(x, &ratio, &root);
     *coefficient = stress_factor_ * root_eta * ratio / pressure;
   }
 

@@ -348,8 +348,13 @@ TEST(TimeSeries, RunOutputSchemaHasEveryFigureChannel) {
   EXPECT_EQ(s.channel(ids.inner_speed).name, "bearing/inner_speed");
   EXPECT_EQ(s.channel(ids.inner_speed).unit, "rad/s");
   EXPECT_EQ(s.channel(ids.inner_acceleration).unit, "rad/s^2");
-  EXPECT_EQ(s.channels().size(), 39u);
-  EXPECT_EQ(s.total_width(), 14 * 18 + 6 * 2 + 16 + 2 + 3 + 4);
+  EXPECT_EQ(s.channel(ids.outer_ring_force).columns, (std::vector<std::string>{"x", "y", "z"}));
+  EXPECT_EQ(s.channel(ids.inner_ring_position).name, "inner_ring/position");
+  EXPECT_EQ(s.channel(ids.inner_ring_position).unit, "m");
+  EXPECT_EQ(s.channel(ids.outer_ring_tilt).columns, (std::vector<std::string>{"y", "z"}));
+  EXPECT_EQ(s.channel(ids.outer_ring_tilt).unit, "rad");
+  EXPECT_EQ(s.channels().size(), 44u);
+  EXPECT_EQ(s.total_width(), 14 * 18 + 6 * 2 + 16 + 2 + 3 + 4 + 3 + 2 * (3 + 2));
 }
 
 // --- summary.json and run.log
