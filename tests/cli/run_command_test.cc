@@ -26,6 +26,27 @@ using rebdyn_cli_test::FastCase;
 using rebdyn_cli_test::ReadText;
 using rebdyn_cli_test::RunRebdyn;
 
+// Runs `revs` revolutions of DIR/case.yaml into DIR/a and `part` into DIR/b (with `options`,
+// which checkpoint every revolution), resumes DIR/b to `revs`, and expects both folders the
+// same: time series, final checkpoint and every summary field but the clocks.
+void ExpectResumeIsBitIdentical(const fs::path& dir, const std::string& options, int revs,
+                                int part) {
+  const std::string c = (dir / "case.yaml").string();
+  const auto a = RunRebdyn("run " + c + " --revs " + std::to_string(revs) + options + " --out " +
+                           (dir / "a").string());
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  ASSERT_EQ(RunRebdyn("run " + c + " --revs " + std::to_string(part) + options + " --out " +
+                      (dir / "b").string())
+                .exit_code,
+            0);
+  const auto resumed = RunRebdyn("run " + c + " --revs " + std::to_string(revs) + options +
+                                 " --resume " + (dir / "b").string());
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  ExpectIdentical(dir / "a", dir / "b");
+  EXPECT_EQ(ReadText(dir / "a" / "checkpoint.json"), ReadText(dir / "b" / "checkpoint.json"));
+  ExpectSameSummary(dir / "a", dir / "b");
+}
+
 // Every formulation with its integrator: run 4 revs; run 2 revs with a checkpoint, resume to 4
 // revs; the time series, the final checkpoints (state, workspace, statistics, counters) and every
 // summary field but the clocks are identical.
@@ -33,20 +54,10 @@ class ResumeTest : public ::testing::TestWithParam<std::pair<const char*, const 
 
 TEST_P(ResumeTest, ResumedRunIsBitIdenticalToAnUninterruptedOne) {
   const fs::path dir = FastCase();
-  const std::string c = (dir / "case.yaml").string();
   const std::string common = std::string(" --formulation ") + GetParam().first + " --integrator " +
                              GetParam().second + " --checkpoint-every 1 --no-progress";
-  ASSERT_EQ(
-      RunRebdyn("run " + c + " --revs 4" + common + " --out " + (dir / "a").string()).exit_code, 0);
-  ASSERT_EQ(
-      RunRebdyn("run " + c + " --revs 2" + common + " --out " + (dir / "b").string()).exit_code, 0);
-  ASSERT_TRUE(fs::exists(dir / "b" / "checkpoint.json"));
-  const auto resumed =
-      RunRebdyn("run " + c + " --revs 4" + common + " --resume " + (dir / "b").string());
-  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
-  ExpectIdentical(dir / "a", dir / "b");
-  EXPECT_EQ(ReadText(dir / "a" / "checkpoint.json"), ReadText(dir / "b" / "checkpoint.json"));
-  ExpectSameSummary(dir / "a", dir / "b");
+  ExpectResumeIsBitIdentical(dir, common, 4, 2);
+  if (HasFatalFailure()) return;
   // The running statistics continue from the checkpoint: the resumed run's maxima and mean cage
   // speed are those of its whole time series, and the largest land force comes before the
   // checkpoint (rev 2; the largest pocket force after it), so that a resume that dropped the
@@ -94,18 +105,8 @@ TEST(RunCommand, FreeOuterRingCarriesTheLoadToItsSupportAndResumesBitIdentically
       "inner_ring_motion: prescribed\n  outer_ring_motion: free\n  outer_ring_support: "
       "{axial_stiffness: 2.0e8, radial_stiffness: 2.0e8, tilt_stiffness: 2.0e6, "
       "damping_ratio: 0.05}");
-  const std::string c = (dir / "case.yaml").string();
-  const std::string common = " --formulation dae --checkpoint-every 1 --no-progress";
-  const auto a = RunRebdyn("run " + c + " --revs 3" + common + " --out " + (dir / "a").string());
-  ASSERT_EQ(a.exit_code, 0) << a.output;
-  ASSERT_EQ(
-      RunRebdyn("run " + c + " --revs 2" + common + " --out " + (dir / "b").string()).exit_code, 0);
-  const auto resumed =
-      RunRebdyn("run " + c + " --revs 3" + common + " --resume " + (dir / "b").string());
-  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
-  ExpectIdentical(dir / "a", dir / "b");
-  EXPECT_EQ(ReadText(dir / "a" / "checkpoint.json"), ReadText(dir / "b" / "checkpoint.json"));
-  ExpectSameSummary(dir / "a", dir / "b");
+  ExpectResumeIsBitIdentical(dir, " --formulation dae --checkpoint-every 1 --no-progress", 3, 2);
+  if (HasFatalFailure()) return;
   EXPECT_NE(ReadText(dir / "a" / "run.log").find("outer ring free on its housing support"),
             std::string::npos);
   const rebdyn::TimeSeriesData d = rebdyn::ReadTimeSeries(dir / "a" / rebdyn::kTimeSeriesFileName);
@@ -149,19 +150,10 @@ fs::path ScheduledCase() { return FastCase("\nsolver:", kSpeedSchedule); }
 // the uninterrupted one, and crosses the breakpoint after the checkpoint as it does.
 TEST_P(ResumeTest, ScheduledRunResumesBitIdentically) {
   const fs::path dir = ScheduledCase();
-  const std::string c = (dir / "case.yaml").string();
   const std::string common = std::string(" --formulation ") + GetParam().first + " --integrator " +
                              GetParam().second + " --checkpoint-every 1 --no-progress";
-  ASSERT_EQ(
-      RunRebdyn("run " + c + " --revs 3" + common + " --out " + (dir / "a").string()).exit_code, 0);
-  ASSERT_EQ(
-      RunRebdyn("run " + c + " --revs 2" + common + " --out " + (dir / "b").string()).exit_code, 0);
-  const auto resumed =
-      RunRebdyn("run " + c + " --revs 3" + common + " --resume " + (dir / "b").string());
-  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
-  ExpectIdentical(dir / "a", dir / "b");
-  EXPECT_EQ(ReadText(dir / "a" / "checkpoint.json"), ReadText(dir / "b" / "checkpoint.json"));
-  ExpectSameSummary(dir / "a", dir / "b");
+  ExpectResumeIsBitIdentical(dir, common, 3, 2);
+  if (HasFatalFailure()) return;
   const std::string log = ReadText(dir / "b" / "run.log");
   EXPECT_NE(log.find("(revolution 2.5)"), std::string::npos) << log;
   // The schedule ends at revolution 2.5: a 3-revolution run has no whole revolution after it.
