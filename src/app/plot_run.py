@@ -85,6 +85,12 @@ FIGURES = [
      "(a prescribed ring: minus the force that holds it)", [
         ("Force", [("bearing/inner_ring_force", ALL, None)]),
     ]),
+    ("fig17_rings", "Rings: displacements, outer-ring tilt, force on the outer ring", [
+        ("Inner ring", [("inner_ring/position", ALL, None)]),
+        ("Outer ring", [("outer_ring/position", ALL, None)]),
+        ("Outer-ring tilt", [("outer_ring/tilt", ALL, None)]),
+        ("Force on the outer ring", [("bearing/outer_ring_force", ALL, None)]),
+    ]),
 ]
 # Fig. 10 is an orbit, not a time history: cage/position_z against cage/position_y.
 ORBIT = ("fig10_cage_orbit", "Fig. 10 - Orbit of the cage mass centre",

@@ -39,6 +39,7 @@ cp "$work/compare/compare.csv" "$work/compare/compare.json" "$here/"
 mkdir -p "$here/plots" && cp "$work/compare/plots/"*.png "$here/plots/" 2>/dev/null || true
 "$rebdyn" plot "$work/soft" > /dev/null
 cp "$work/soft/plots/fig09_cage_land.png" "$here/plots/fig09_cage_land_soft.png"
+cp "$work/soft/plots/fig17_rings.png" "$here/plots/fig17_rings_soft.png"
 for v in fixed soft stiff; do
   grep -E "wall_time_s|\"steps\"" "$work/$v/summary.json" | tr -d ' \n'; echo " ($v)"
 done

@@ -570,7 +570,7 @@ TEST(PlotCommand, DrawsOneFigurePerSeedFigure) {
        {"fig06_ball_race", "fig07_ball_angular_velocity", "fig08_ball_cage", "fig09_cage_land",
         "fig10_cage_orbit", "fig11_cage_velocity", "fig12_cage_angular_velocity",
         "fig13_cage_whirl_skid", "fig14_torque_power", "fig15_inner_ring_force",
-        "fig16_cage_wear"}) {
+        "fig16_cage_wear", "fig17_rings"}) {
     const fs::path png = dir / "plots" / (std::string(stem) + ".png");
     ASSERT_TRUE(fs::is_regular_file(png)) << png;
     EXPECT_EQ(ReadText(png).substr(1, 3), "PNG");
