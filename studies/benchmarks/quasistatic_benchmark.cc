@@ -2,6 +2,9 @@
 // Reports wall time per solve and the KINSOL iterations as counters.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "src/io/case_reader.h"
 #include "src/quasistatic/analysis.h"
 
@@ -34,6 +37,49 @@ BENCHMARK_CAPTURE(BM_QuasiStatic, outer_race_control, SpeedHypothesis::kOuterRac
 BENCHMARK_CAPTURE(BM_QuasiStatic, traction_24x4, SpeedHypothesis::kTraction, 24, 4)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_QuasiStatic, traction_8x2, SpeedHypothesis::kTraction, 8, 2)
+    ->Unit(benchmark::kMillisecond);
+
+// Pseudo-transient settings of the traction solution (issue 11 target: ≤ 50 ms): the initial
+// pseudo-time step Δτ_0 [s] and the scaled residual at which plain Newton takes over; counters
+// give the iterations and the largest change of a ball load and of the cage speed against the
+// default settings' solution (relative), so that a faster setting shows what it costs.
+void BM_PseudoTransient(benchmark::State& state, double time_step, double switch_residual) {
+  const BearingCase c = ReadCaseFile(kCase);
+  const BearingModel model(c, QuasiStaticModelOptions(c));
+  const QuasiStaticSolution reference = SolveQuasiStatic(model, QuasiStaticOptions{});
+  QuasiStaticOptions options;
+  options.pseudo_time_step = time_step;
+  options.pseudo_switch_residual = switch_residual;
+  QuasiStaticSolution s;
+  for (auto _ : state) {
+    s = SolveQuasiStatic(model, options);
+    benchmark::ClobberMemory();
+  }
+  double load = 0.0;
+  for (size_t j = 0; j < s.balls.size(); ++j) {
+    load = std::max(load, std::fabs(s.balls[j].inner.load - reference.balls[j].inner.load) /
+                              reference.balls[j].inner.load);
+  }
+  state.counters["kinsol_iterations"] = static_cast<double>(s.total_iterations);
+  state.counters["pseudo_steps"] = s.pseudo_steps;
+  state.counters["load_change"] = load;
+  state.counters["cage_speed_change"] =
+      std::fabs(s.cage_speed - reference.cage_speed) / reference.cage_speed;
+}
+
+BENCHMARK_CAPTURE(BM_PseudoTransient, default, 1e-6, 1e-6)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PseudoTransient, dt_1e-5, 1e-5, 1e-6)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PseudoTransient, dt_1e-4, 1e-4, 1e-6)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PseudoTransient, switch_1e-4, 1e-6, 1e-4)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PseudoTransient, dt_1e-5_switch_1e-4, 1e-5, 1e-4)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PseudoTransient, dt_1e-4_switch_1e-3, 1e-4, 1e-3)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PseudoTransient, dt_1e-3_switch_1e-3, 1e-3, 1e-3)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PseudoTransient, dt_1e-3_switch_1e-2, 1e-3, 1e-2)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PseudoTransient, dt_1e-2_switch_1e-2, 1e-2, 1e-2)
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace
