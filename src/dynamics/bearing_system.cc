@@ -18,6 +18,35 @@ namespace {
 // Entries of the border (cage + inner ring + outer ring) of the largest layout.
 constexpr int kBorderMax = CageSlice::kSize + 2 * RingSlice::kMaxSize;
 
+// A ball's start at azimuth ψ: position (x, r), orbit angle offset from ψ, orbital and radial
+// rates, and spin in its orbital frame.
+struct BallStart {
+  double x, r, angle, rate, radial_rate;
+  Vec3<double> w;
+};
+
+// The ball of `b` translated with every body by p: its centre to x + p_1 and the cylindrical
+// (r', ψ') of r e_r(ψ) + p, with its velocity and spin vectors unchanged, seen in the orbital
+// frame at ψ' (docs/physics.md §10.4, the free outer ring's start).
+BallStart TranslatedBall(const BallStart& b, double psi, const Vec3<double>& p) {
+  const Vec3<double> e_r(0.0, std::cos(psi), std::sin(psi));
+  const Vec3<double> e_t(0.0, -std::sin(psi), std::cos(psi));
+  const double cy = b.r * e_r(1) + p(1), cz = b.r * e_r(2) + p(2);
+  const double moved = std::atan2(cz, cy);
+  const Vec3<double> e_r2(0.0, std::cos(moved), std::sin(moved));
+  const Vec3<double> e_t2(0.0, -std::sin(moved), std::cos(moved));
+  const Vec3<double> v = b.r * b.rate * e_t;
+  const Vec3<double> spin = b.w(0) * Vec3<double>::UnitX() + b.w(1) * e_r + b.w(2) * e_t;
+  BallStart out;
+  out.x = b.x + p(0);
+  out.r = std::hypot(cy, cz);
+  out.angle = std::remainder(moved - psi, 2.0 * std::numbers::pi);
+  out.rate = v.dot(e_t2) / out.r;
+  out.radial_rate = v.dot(e_r2);
+  out.w = Vec3<double>(spin(0), spin.dot(e_r2), spin.dot(e_t2));
+  return out;
+}
+
 }  // namespace
 
 template <typename Body>
@@ -214,34 +243,15 @@ RaceKinematicState<T> BearingSystem::OuterRace(const T* y) const {
 Eigen::VectorXd BearingSystem::InitialState(const QuasiStaticSolution& qs) const {
   const StateLayout& l = layout_;
   Eigen::VectorXd y = Eigen::VectorXd::Zero(l.size());
-  // Every body translated by the outer ring's start p (zero for a fixed outer ring): a ball at
-  // (x, r, ψ) orbiting at θ̇ moves to x + p_1 and the cylindrical (r', ψ') of r e_r(ψ) + p with
-  // its velocity and spin vectors unchanged, seen in the orbital frame at ψ'.
   const Vec3<double>& p = outer_start_;
   const bool translated = l.free_outer_ring();
   for (int j = 0; j < l.balls(); ++j) {
     double* yb = y.data() + l.Ball(j);
     const QuasiStaticBall& b = qs.balls[j];
-    double x = b.axial_position, r = b.radial_position, rate = b.orbital_speed, radial_rate = 0.0;
-    double angle = 0.0;  // ψ' − ψ [rad]
-    Vec3<double> w = b.angular_velocity;
-    if (translated) {
-      const double psi = azimuth_[j];
-      const double cy = r * std::cos(psi) + p(1), cz = r * std::sin(psi) + p(2);
-      const double moved = std::atan2(cz, cy);
-      angle = std::remainder(moved - psi, 2.0 * std::numbers::pi);
-      const Vec3<double> v = r * rate * Vec3<double>(0.0, -std::sin(psi), std::cos(psi));
-      const Vec3<double> e_r(0.0, std::cos(moved), std::sin(moved));
-      const Vec3<double> e_t(0.0, -std::sin(moved), std::cos(moved));
-      const Vec3<double> spin = w(0) * Vec3<double>::UnitX() +
-                                w(1) * Vec3<double>(0.0, std::cos(psi), std::sin(psi)) +
-                                w(2) * Vec3<double>(0.0, -std::sin(psi), std::cos(psi));
-      x += p(0);
-      r = std::hypot(cy, cz);
-      rate = v.dot(e_t) / r;
-      radial_rate = v.dot(e_r);
-      w = Vec3<double>(spin(0), spin.dot(e_r), spin.dot(e_t));
-    }
+    BallStart start{b.axial_position, b.radial_position, 0.0, b.orbital_speed, 0.0,
+                    b.angular_velocity};
+    if (translated) start = TranslatedBall(start, azimuth_[j], p);
+    const auto& [x, r, angle, rate, radial_rate, w] = start;
     yb[l.OrbitAngle()] = angle;
     yb[l.OrbitRate()] = (rate - reference_speed_) * scales_.time;
     for (int k = 0; k < 3; ++k) yb[l.Spin() + k] = w(k) * scales_.time;
