@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "src/base/errors.h"
 #include "src/io/case_reader.h"
 #include "src/quasistatic/analysis.h"
 
@@ -52,7 +53,12 @@ void BM_PseudoTransient(benchmark::State& state, double time_step, double switch
   options.pseudo_switch_residual = switch_residual;
   QuasiStaticSolution s;
   for (auto _ : state) {
-    s = SolveQuasiStatic(model, options);
+    try {
+      s = SolveQuasiStatic(model, options);
+    } catch (const SolverError& e) {
+      state.SkipWithError(e.what());  // the setting fails: say so and go on with the others
+      return;
+    }
     benchmark::ClobberMemory();
   }
   double load = 0.0;
