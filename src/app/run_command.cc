@@ -115,6 +115,30 @@ void FillRow(const BearingObservables& o, const RunStatistics& statistics, const
   row->Set(ids.inner_acceleration, o.inner_acceleration);
 }
 
+// run.log lines on where the rings start: a prescribed inner ring's position against the
+// quasi-static one, a free outer ring's start on its support.
+std::vector<std::string> RingStartLines(const BearingSystem& system,
+                                        const QuasiStaticSolution& qs) {
+  std::vector<std::string> lines;
+  auto micrometres = [](const Vec3<double>& v) {
+    std::ostringstream s;
+    s << "(" << v(0) * 1e6 << ", " << v(1) * 1e6 << ", " << v(2) * 1e6 << ") µm";
+    return s.str();
+  };
+  if (!system.layout().free_ring()) {
+    lines.push_back("inner ring prescribed at " + micrometres(system.prescribed_ring_position()) +
+                    ", where it carries the applied load (quasi-static: " +
+                    micrometres(qs.ring_displacement.head<3>()) + ")");
+  }
+  if (system.layout().free_outer_ring()) {
+    lines.push_back("outer ring free on its housing support, starting at " +
+                    micrometres(system.outer_ring_start()) +
+                    ", where the support carries the applied loads and the weights; every body "
+                    "starts translated with it");
+  }
+  return lines;
+}
+
 std::filesystem::path OutputDir(const BearingCase& c, const RunOptions& options) {
   if (!options.output_dir.empty()) return options.output_dir;
   return std::filesystem::path("out") / std::filesystem::path(c.source_file).stem();
@@ -375,23 +399,7 @@ void DynamicRun::Build() {
                                    "[0, " + FormatValue(run_revolutions) +
                                        "), the shaft revolutions of the run")});
   }
-  if (!system.layout().free_ring()) {
-    const Vec3<double> p = system.prescribed_ring_position() * 1e6;
-    const Vec3<double> q = qs_.solution.ring_displacement.head<3>() * 1e6;
-    std::ostringstream ring;
-    ring << "inner ring prescribed at (" << p(0) << ", " << p(1) << ", " << p(2)
-         << ") µm, where it carries the applied load (quasi-static: (" << q(0) << ", " << q(1)
-         << ", " << q(2) << ") µm)";
-    log_->Append(ring.str());
-  }
-  if (system.layout().free_outer_ring()) {
-    const Vec3<double> p = system.outer_ring_start() * 1e6;
-    std::ostringstream ring;
-    ring << "outer ring free on its housing support, starting at (" << p(0) << ", " << p(1)
-         << ", " << p(2) << ") µm, where the support carries the applied loads and the weights; "
-         << "every body starts translated with it";
-    log_->Append(ring.str());
-  }
+  for (const std::string& line : RingStartLines(system, qs_.solution)) log_->Append(line);
   IntegratorOptions& io = integrator_options_;
   io.rtol = options_.rtol > 0 ? options_.rtol : case_.solver.rtol;
   io.atol = io.rtol * TypicalStateMagnitudes(system.layout());
