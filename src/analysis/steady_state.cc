@@ -6,12 +6,12 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "src/base/units.h"
+
 namespace rebdyn {
 namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
-
-double Rpm(double rad_per_s) { return rad_per_s * 60.0 / kTwoPi; }
 
 // Revolution of the interval that ends at shaft angle φ: ⌈φ/2π⌉ − 1, the row at φ = 0 in the
 // first (rows on a revolution's end belong to it, to 1e-9 of a revolution).
@@ -109,9 +109,9 @@ SteadyStateStatistics SteadyStateAccumulator::Statistics(
   st.epicyclic_cage_speed = reference_.epicyclic_cage_speed;
   st.land_clearance = reference_.land_clearance;
   // Complete revolutions: those the last row has passed.
-  const long complete = std::min<long>(
-      static_cast<long>(bins_.size()),
-      static_cast<long>(std::floor(last_shaft_angle_ / kTwoPi + 1e-9)));
+  const long complete =
+      std::min<long>(static_cast<long>(bins_.size()),
+                     static_cast<long>(std::floor(last_shaft_angle_ / kTwoPi + 1e-9)));
   st.schedule_end_revolutions = reference_.steady_from_revolution;
   const long steady_from = static_cast<long>(std::ceil(reference_.steady_from_revolution - 1e-9));
   if (steady_from >= static_cast<long>(bins_.size())) {
@@ -168,8 +168,8 @@ SteadyStateStatistics SteadyStateAccumulator::Statistics(
     std::ostringstream m;
     m << "detected: from revolution " << first << " every revolution's mean cage speed within "
       << Rpm(speed.band) << " rpm of " << Rpm(speed.reference) << " rpm (from " << speed.first
-      << ") and mean orbit radius within " << orbit.band * 1e6 << " µm of "
-      << orbit.reference * 1e6 << " µm (from " << orbit.first << ")";
+      << ") and mean orbit radius within " << orbit.band * 1e6 << " µm of " << orbit.reference * 1e6
+      << " µm (from " << orbit.first << ")";
     m << after_schedule;
     st.settle_source = m.str();
   }
@@ -311,17 +311,17 @@ nlohmann::json SteadyStateStatistics::Json() const {
 std::string SteadyStateStatistics::Text() const {
   std::ostringstream o;
   o.precision(4);
-  o << "steady state over " << revolutions << " revolutions from revolution "
-    << settle_revolutions << " (" << settle_source << "):\n"
+  o << "steady state over " << revolutions << " revolutions from revolution " << settle_revolutions
+    << " (" << settle_source << "):\n"
     << "  cage speed " << Rpm(cage_speed) << " rpm (epicyclic " << Rpm(epicyclic_cage_speed)
     << " rpm), skid " << skid << "\n"
-    << "  whirl " << Rpm(whirl_speed) << " rpm, whirl ratio " << whirl_ratio << "; orbit radius mean "
-    << orbit_radius_mean * 1e6 << " µm, max " << orbit_radius_max * 1e6 << " µm ("
-    << Ratio(orbit_radius_max, land_clearance) << " of the land clearance), radial chatter "
-    << radial_velocity_rms << " m/s RMS\n"
+    << "  whirl " << Rpm(whirl_speed) << " rpm, whirl ratio " << whirl_ratio
+    << "; orbit radius mean " << orbit_radius_mean * 1e6 << " µm, max " << orbit_radius_max * 1e6
+    << " µm (" << Ratio(orbit_radius_max, land_clearance)
+    << " of the land clearance), radial chatter " << radial_velocity_rms << " m/s RMS\n"
     << "  land: contact " << 100.0 * land_contact_fraction << " % of the time, "
-    << land_impacts_per_revolution << " impacts/rev, force RMS " << land_force_rms
-    << " N, peak " << land_force_peak << " N, lands' sum " << land_force_sum_mean
+    << land_impacts_per_revolution << " impacts/rev, force RMS " << land_force_rms << " N, peak "
+    << land_force_peak << " N, lands' sum " << land_force_sum_mean
     << " N mean (whirl centrifugal force m Ω² r " << whirl_centrifugal_force << " N)\n"
     << "  pockets: force RMS " << pocket_force_rms << " N, peak " << pocket_force_peak << " N, "
     << pocket_impacts_per_revolution << " impacts/rev\n"

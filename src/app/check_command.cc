@@ -7,6 +7,7 @@
 
 #include "src/analysis/spectrum.h"
 #include "src/base/table.h"
+#include "src/base/units.h"
 #include "src/contact/hertz.h"
 #include "src/io/case_reader.h"
 #include "src/quasistatic/analysis.h"
@@ -61,20 +62,19 @@ std::string CheckReport(const BearingCase& c) {
   geo.AddRow({"ball inertia", "m D²/10", Sci(inertia, 6), "kg m²", Sci(c.ball.axial_inertia, 6),
               Percent(inertia, c.ball.axial_inertia)});
   const KinematicFrequencies kinematic = BearingKinematicFrequencies(
-      {g.ball_diameter, g.pitch_diameter, g.ball_count, d.free_contact_angle,
-       d.free_contact_angle, c.operating.inner_speed, c.operating.outer_speed});
+      {g.ball_diameter, g.pitch_diameter, g.ball_count, d.free_contact_angle, d.free_contact_angle,
+       c.operating.inner_speed, c.operating.outer_speed});
   const double n_cage = kinematic.cage_signed * 60.0;
   geo.AddRow({"epicyclic cage speed at α0", "n_c", Fixed(n_cage, 2), "rpm"});
   out << geo.Render() << "\n";
 
   // The operating schedule (docs/contracts.md "Operating schedule"), its points as times.
   if (const OperatingSchedule& schedule = c.operating.schedule; !schedule.empty()) {
-    TextTable sch({"t [s]", "shaft rev [-]", "inner speed [rpm]", "axial load [N]",
-                   "radial load [N]"});
+    TextTable sch(
+        {"t [s]", "shaft rev [-]", "inner speed [rpm]", "axial load [N]", "radial load [N]"});
     for (const OperatingSchedule::Point& p : schedule.points()) {
       sch.AddRow({Sci(p.time, 6), Fixed(schedule.ShaftAngle(p.time) / (2.0 * std::numbers::pi), 3),
-                  Fixed(p.inner_speed * 60.0 / (2.0 * std::numbers::pi), 1),
-                  Fixed(p.axial_load, 1), Fixed(p.radial_load, 1)});
+                  Fixed(Rpm(p.inner_speed), 1), Fixed(p.axial_load, 1), Fixed(p.radial_load, 1)});
     }
     out << "Operating schedule (piecewise linear in time, values held after the last point):\n"
         << sch.Render() << "\n";
@@ -88,8 +88,7 @@ std::string CheckReport(const BearingCase& c) {
   // A pure axial load meets the balls at the nominal angle, or, for a nominal 0° (deep-groove
   // bearings), at the free contact angle the play gives.
   const double alpha_axial = alpha > 0.0 ? alpha : d.free_contact_angle;
-  const double q_axial =
-      std::fabs(c.operating.axial_load) / (g.ball_count * std::sin(alpha_axial));
+  const double q_axial = std::fabs(c.operating.axial_load) / (g.ball_count * std::sin(alpha_axial));
   out << "Hertz point contacts at the nominal contact angle " << Fixed(alpha * kRadToDeg, 3)
       << " deg (E' = " << Sci(e_prime) << " Pa; Hamrock & Brewe 1983; Harris 2001 ch. 6)\n";
   TextTable hz({"contact", "R_race [m]", "R_x [m]", "R_y [m]", "k = a/b", "𝒦", "ℰ",

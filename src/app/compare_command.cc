@@ -80,7 +80,10 @@ RunData ReadRun(const fs::path& dir, const std::string& case_path) {
     SteadyStateReference reference = SteadyReference(r.c, si / n * kDegToRad, so / n * kDegToRad);
     // The run's own kinematic cage speed (at the quasi-static contact angles) where it has one.
     const nlohmann::json steady = r.summary.value("steady_state", nlohmann::json::object());
-    if (steady.is_object() && steady.value("epicyclic_cage_speed_rpm", nlohmann::json()).is_number()) {
+    if (steady.is_object() &&
+        steady.value("epicyclic_cage_speed_rpm", nlohmann::json()).is_number()) {
+      // π/30 rather than RadPerS: the inverse of Rpm's rounding that gives back the run's
+      // own double (CompareCommand.StatisticsOfEachRunSideBySide checks equality).
       reference.epicyclic_cage_speed =
           steady["epicyclic_cage_speed_rpm"].get<double>() * std::numbers::pi / 30.0;
     }
@@ -133,14 +136,15 @@ int RunCompareCommand(const CompareCommandOptions& options, std::ostream& out, s
   nlohmann::json result = {{"window", window}, {"settle_revolutions", settle}};
   for (size_t i = 0; i < runs.size(); ++i) {
     const RunData& r = runs[i];
-    result["runs"].push_back({{"dir", r.dir.string()},
-                              {"settle_time_s", stats[i].value("settle_time_s", 0.0)},
-                              {"land_clearance_m", stats[i].value("land_clearance_m", 0.0)},
-                              {"formulation", r.summary.value("formulation", "")},
-                              {"integrator", r.summary.value("integrator", "")},
-                              {"rtol", r.summary.value("rtol", 0.0)},
-                              {"case_hash", r.summary.value("provenance", nlohmann::json::object())
-                                                .value("case_hash", "")}});
+    result["runs"].push_back(
+        {{"dir", r.dir.string()},
+         {"settle_time_s", stats[i].value("settle_time_s", 0.0)},
+         {"land_clearance_m", stats[i].value("land_clearance_m", 0.0)},
+         {"formulation", r.summary.value("formulation", "")},
+         {"integrator", r.summary.value("integrator", "")},
+         {"rtol", r.summary.value("rtol", 0.0)},
+         {"case_hash",
+          r.summary.value("provenance", nlohmann::json::object()).value("case_hash", "")}});
   }
   auto add = [&](const std::string& key, const std::vector<double>& v) {
     std::vector<double> rel;
@@ -188,7 +192,8 @@ int RunCompareCommand(const CompareCommandOptions& options, std::ostream& out, s
       out << std::setw(i == 0 ? 14 : 24) << cell.str();
       csv << "," << std::setprecision(17) << v[i].get<double>();
     }
-    for (size_t i = 1; i < v.size(); ++i) csv << "," << std::setprecision(17) << rel[i].get<double>();
+    for (size_t i = 1; i < v.size(); ++i)
+      csv << "," << std::setprecision(17) << rel[i].get<double>();
     out << "\n";
     csv << "\n";
   }
@@ -196,8 +201,8 @@ int RunCompareCommand(const CompareCommandOptions& options, std::ostream& out, s
   try {
     fs::create_directories(dir);
   } catch (const fs::filesystem_error& e) {
-    throw InputError({"--out " + dir.string() + ": cannot create the folder (" +
-                      e.code().message() + ")"});
+    throw InputError(
+        {"--out " + dir.string() + ": cannot create the folder (" + e.code().message() + ")"});
   }
   try {
     WriteFileAtomically(dir / "compare.json", result.dump(2) + "\n");

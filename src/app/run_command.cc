@@ -22,6 +22,7 @@
 #include "src/app/progress.h"
 #include "src/app/steady_reference.h"
 #include "src/base/errors.h"
+#include "src/base/units.h"
 #include "src/dynamics/formulation_choice.h"
 #include "src/io/atomic_write.h"
 #include "src/io/case_reader.h"
@@ -42,8 +43,6 @@ double CpuSeconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
 double SpinToRoll(const BallRaceContact<double>& c) {
   return std::fabs(c.roll) > 0.0 ? c.spin / std::fabs(c.roll) : 0.0;
 }
-
-double Rpm(double rad_per_s) { return rad_per_s * 60.0 / (2.0 * std::numbers::pi); }
 
 // One output row: the observables in the channels' units.
 void FillRow(const BearingObservables& o, const RunStatistics& statistics, const BearingCase& c,
@@ -75,8 +74,8 @@ void FillRow(const BearingObservables& o, const RunStatistics& statistics, const
     traction[k] = l.traction_force;
     film[k] = l.min_clearance;
     wear[k] = l.metal_load * l.slip_speed;
-    pv[k] = l.normal_force / (2.0 * c.cage.lands[k].cage_radius * c.cage.lands[k].width) *
-            l.slip_speed;
+    pv[k] =
+        l.normal_force / (2.0 * c.cage.lands[k].cage_radius * c.cage.lands[k].width) * l.slip_speed;
   }
   row->Set(ids.cage_land_wear_power, wear);
   row->Set(ids.cage_land_pv, pv);
@@ -105,7 +104,8 @@ void FillRow(const BearingObservables& o, const RunStatistics& statistics, const
   for (const auto& [ring, position, tilt] :
        {std::tuple{&o.inner_ring, ids.inner_ring_position, ids.inner_ring_tilt},
         std::tuple{&o.outer_ring, ids.outer_ring_position, ids.outer_ring_tilt}}) {
-    row->Set(position, std::vector<double>{ring->position(0), ring->position(1), ring->position(2)});
+    row->Set(position,
+             std::vector<double>{ring->position(0), ring->position(1), ring->position(2)});
     row->Set(tilt, std::vector<double>{ring->tilt(0), ring->tilt(1)});
   }
   row->Set(ids.power_loss, o.power_loss);
@@ -319,7 +319,7 @@ class DynamicRun {
   std::optional<double> saved_checkpoint_;  // [s] time of the checkpoint in dir_, if any
   RunExitStatus status_{RunExitStatus::kOk};
   std::string message_;
-  std::optional<Checkpoint> checkpoint_;         // resume: what the previous run left
+  std::optional<Checkpoint> checkpoint_;           // resume: what the previous run left
   std::optional<TimeSeriesReader> previous_rows_;  // resume: the rows it wrote
 };
 
@@ -395,9 +395,9 @@ void DynamicRun::Build() {
   outputs_ = std::max(1L, static_cast<long>(std::ceil(end_time_ / dt_out_ - 1e-9)));
   const double run_revolutions = Revolutions(end_time_);
   if (options_.settle_revolutions >= run_revolutions) {
-    throw InputError({FieldProblem("--settle", options_.settle_revolutions, "rev",
-                                   "[0, " + FormatValue(run_revolutions) +
-                                       "), the shaft revolutions of the run")});
+    throw InputError({FieldProblem(
+        "--settle", options_.settle_revolutions, "rev",
+        "[0, " + FormatValue(run_revolutions) + "), the shaft revolutions of the run")});
   }
   for (const std::string& line : RingStartLines(system, qs_.solution)) log_->Append(line);
   IntegratorOptions& io = integrator_options_;
@@ -445,7 +445,8 @@ void DynamicRun::Build() {
                         {"case_file", case_.source_file},
                         {"formulation", options_.formulation},
                         {"integrator", integrator_->name()}};
-  for (const char* key : {"rebdyn_version", "git_commit", "command_line", "case_hash", "case_text"}) {
+  for (const char* key :
+       {"rebdyn_version", "git_commit", "command_line", "case_hash", "case_text"}) {
     wo.file_attributes[key] = provenance_[key].get<std::string>();
   }
   wo.file_attributes["solver_options"] = provenance_["solver_options"].dump();
@@ -468,9 +469,10 @@ void DynamicRun::Build() {
     end.operating.radial_load = p.radial_load;
     end.operating.schedule = OperatingSchedule();
     steady_point = AnalyzeQuasiStatic(end, QuasiStaticOptions{});
-    log_->Append("quasi-static solution at the schedule's last point (the statistics' contact "
-                 "angles): cage " +
-                 std::to_string(Rpm(steady_point.solution.cage_speed)) + " rpm");
+    log_->Append(
+        "quasi-static solution at the schedule's last point (the statistics' contact "
+        "angles): cage " +
+        std::to_string(Rpm(steady_point.solution.cage_speed)) + " rpm");
   }
   const QuasiStaticSolution& angles = op.schedule.empty() ? qs_.solution : steady_point.solution;
   double inner_angle = 0.0, outer_angle = 0.0;  // mean contact angles [rad]

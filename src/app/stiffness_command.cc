@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "src/base/errors.h"
+#include "src/base/units.h"
 #include "src/io/atomic_write.h"
 #include "src/io/case_reader.h"
 #include "src/io/quasistatic_report.h"
@@ -24,7 +25,7 @@ std::vector<StiffnessAtSpeed> StiffnessAtSpeedsRpm(const BearingCase& c,
       problems.push_back(field + " = " + std::to_string(rpm) +
                          " rpm: an inner-ring speed must be a finite number of rpm");
     }
-    speeds.push_back(rpm * 2.0 * std::numbers::pi / 60.0);
+    speeds.push_back(RadPerS(rpm));
   }
   if (!problems.empty()) throw InputError(problems);
   QuasiStaticOptions options;

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "src/base/errors.h"
+#include "src/base/units.h"
 #include "src/calibration/traction_fit.h"
 #include "src/calibration/traction_parameter_law.h"
 #include "src/lubrication/traction_parameters.h"
@@ -17,8 +18,6 @@
 
 namespace rebdyn {
 namespace {
-
-constexpr double kRpm = 2.0 * std::numbers::pi / 60.0;  // [rad/s per rpm]
 
 // Parameters a lubricant file requires positive: kept above 1e-3 θ_start in the fit.
 bool MustBePositive(TractionModel model, const std::string& key) {
@@ -60,8 +59,7 @@ BearingCase CaseAtMeasurement(const BearingCase& c, const BearingMeasurement& po
   return at;
 }
 
-BearingCalibration::BearingCalibration(const BearingCase& c,
-                                       std::vector<BearingMeasurement> points,
+BearingCalibration::BearingCalibration(const BearingCase& c, std::vector<BearingMeasurement> points,
                                        QuasiStaticOptions options)
     : case_(c), points_(std::move(points)), options_(options) {
   options_.speed_hypothesis = SpeedHypothesis::kTraction;
@@ -72,7 +70,7 @@ BearingCalibration::BearingCalibration(const BearingCase& c,
       warm_.push_back(SolveQuasiStatic(model, options_));
     } catch (const SolverError& e) {
       std::ostringstream msg;
-      msg << "measurement line " << p.line << " (" << p.inner_speed / kRpm << " rpm, axial "
+      msg << "measurement line " << p.line << " (" << Rpm(p.inner_speed) << " rpm, axial "
           << p.axial_load << " N, radial " << p.radial_load << " N): " << e.what();
       throw SolverError(msg.str());
     }
@@ -160,7 +158,7 @@ class BearingResiduals : public ceres::CostFunction {
         residuals[row] = (predicted - observed) / sigma;
         if (d != nullptr) {
           for (int j = 0; j < k; ++j) {
-            jacobians[0][row * k + j] = (*gradient)(j) * scale_(j) / sigma;
+            jacobians[0][row * k + j] = (*gradient)(j)*scale_(j) / sigma;
           }
         }
         ++row;
@@ -179,7 +177,7 @@ class BearingResiduals : public ceres::CostFunction {
   const std::vector<BearingMeasurement>* measured_;
   const std::vector<std::string>* keys_;
   Eigen::VectorXd scale_;
-  mutable std::vector<double> solved_theta_;                  // θ of calibration_->warm_
+  mutable std::vector<double> solved_theta_;                // θ of calibration_->warm_
   mutable std::vector<TractionSensitivity> sensitivities_;  // at solved_theta_, when asked
 };
 
@@ -206,7 +204,8 @@ BearingFitResult BearingCalibration::Fit(const std::vector<BearingMeasurement>& 
   const int k = static_cast<int>(keys.size());
   std::vector<double> start = options.start;
   if (start.empty()) {
-    for (const std::string& key : keys) start.push_back(TractionParameterValue(case_.lubricant, key));
+    for (const std::string& key : keys)
+      start.push_back(TractionParameterValue(case_.lubricant, key));
   }
   Eigen::VectorXd scale(k);
   std::vector<double> x(k, 1.0);
@@ -287,8 +286,8 @@ BearingFitResult BearingCalibration::Fit(const std::vector<BearingMeasurement>& 
   for (size_t i = 0; i < measured.size(); ++i) {
     const BearingMeasurement& m = measured[i];
     const QuasiStaticSolution& s = warm_[i];
-    r.rows.push_back({m.line, "cage_speed_rpm", m.cage_speed / kRpm, s.cage_speed / kRpm,
-                      m.cage_speed_sigma / kRpm});
+    r.rows.push_back(
+        {m.line, "cage_speed_rpm", Rpm(m.cage_speed), Rpm(s.cage_speed), Rpm(m.cage_speed_sigma)});
     if (m.torque) r.rows.push_back({m.line, "torque_Nm", *m.torque, s.torque, *m.torque_sigma});
     if (m.power_loss) {
       r.rows.push_back({m.line, "power_loss_W", *m.power_loss, s.power_loss, *m.power_loss_sigma});

@@ -12,11 +12,10 @@
 
 #include "src/base/csv_text.h"
 #include "src/base/errors.h"
+#include "src/base/units.h"
 
 namespace rebdyn {
 namespace {
-
-constexpr double kRpm = 2.0 * std::numbers::pi / 60.0;  // [rad/s per rpm]
 
 struct Column {
   const char* name;
@@ -26,7 +25,16 @@ struct Column {
 };
 
 enum Index {
-  kInner, kOuter, kAxial, kRadial, kCage, kCageSigma, kTorque, kTorqueSigma, kPower, kPowerSigma,
+  kInner,
+  kOuter,
+  kAxial,
+  kRadial,
+  kCage,
+  kCageSigma,
+  kTorque,
+  kTorqueSigma,
+  kPower,
+  kPowerSigma,
   kColumns
 };
 
@@ -43,7 +51,6 @@ const std::array<Column, kColumns> kColumnSpecs = {{
     {"power_loss_W", "W", -1e9, 1e9, false},
     {"power_loss_sigma_W", "W", 0.0, kInf, false},
 }};
-
 
 std::string AllowedRange(const Column& c) {
   std::ostringstream s;
@@ -73,13 +80,13 @@ BearingMeasurements ParseBearingMeasurements(const std::string& text, const std:
     for (int c = 0; c < kColumns; ++c) {
       if (header[i].text == kColumnSpecs[c].name) found = c;
     }
-    const std::string where = SourceAt(source, header_line, header[i].column) + "column '" +
-                              header[i].text + "'";
+    const std::string where =
+        SourceAt(source, header_line, header[i].column) + "column '" + header[i].text + "'";
     if (found < 0) {
       std::ostringstream known;
       for (const Column& c : kColumnSpecs) known << " " << c.name;
-      problems.push_back(where + ": unknown column (each name ends in its unit); known:" +
-                         known.str());
+      problems.push_back(where +
+                         ": unknown column (each name ends in its unit); known:" + known.str());
     } else if (field_of[found] >= 0) {
       problems.push_back(where + ": duplicate column");
     } else {
@@ -141,12 +148,12 @@ BearingMeasurements ParseBearingMeasurements(const std::string& text, const std:
     if (!ok) continue;
     BearingMeasurement p;
     p.line = number;
-    p.inner_speed = *v[kInner] * kRpm;
-    p.outer_speed = v[kOuter].value_or(0.0) * kRpm;
+    p.inner_speed = RadPerS(*v[kInner]);
+    p.outer_speed = RadPerS(v[kOuter].value_or(0.0));
     p.axial_load = *v[kAxial];
     p.radial_load = *v[kRadial];
-    p.cage_speed = *v[kCage] * kRpm;
-    p.cage_speed_sigma = *v[kCageSigma] * kRpm;
+    p.cage_speed = RadPerS(*v[kCage]);
+    p.cage_speed_sigma = RadPerS(*v[kCageSigma]);
     p.torque = v[kTorque];
     p.torque_sigma = v[kTorqueSigma];
     p.power_loss = v[kPower];
@@ -187,10 +194,10 @@ std::string FormatBearingMeasurements(const BearingMeasurements& m) {
     if (v) out << *v;
   };
   for (const BearingMeasurement& p : m.points) {
-    out << p.inner_speed / kRpm;
-    if (outer) out << "," << p.outer_speed / kRpm;
-    out << "," << p.axial_load << "," << p.radial_load << "," << p.cage_speed / kRpm << ","
-        << p.cage_speed_sigma / kRpm;
+    out << Rpm(p.inner_speed);
+    if (outer) out << "," << Rpm(p.outer_speed);
+    out << "," << p.axial_load << "," << p.radial_load << "," << Rpm(p.cage_speed) << ","
+        << Rpm(p.cage_speed_sigma);
     if (torque) {
       out << ",";
       optional(p.torque);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "src/base/errors.h"
+#include "src/base/units.h"
 #include "src/io/yaml_fields.h"
 #include "src/lubrication/traction_parameters.h"
 #include "src/quasistatic/case_checks.h"
@@ -19,7 +20,6 @@ namespace rebdyn {
 namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
-constexpr double kRpmToRadPerS = 2.0 * std::numbers::pi / 60.0;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Ranges wide enough for any real ball bearing, narrow enough to catch unit slips
@@ -190,9 +190,9 @@ void ReadOperating(MapReader r, OperatingConditions* o) {
       r.Choice("inner_ring_motion", {"free", "prescribed"}, "free") == "prescribed"
           ? RingMotion::kPrescribed
           : RingMotion::kFree;
-  o->outer_ring_motion =
-      r.Choice("outer_ring_motion", {"fixed", "free"}, "fixed") == "free" ? OuterRingMotion::kFree
-                                                                         : OuterRingMotion::kFixed;
+  o->outer_ring_motion = r.Choice("outer_ring_motion", {"fixed", "free"}, "fixed") == "free"
+                             ? OuterRingMotion::kFree
+                             : OuterRingMotion::kFixed;
   if (o->outer_ring_motion == OuterRingMotion::kFree && !r.Has("outer_ring_support")) {
     // The housing support (docs/physics.md §10.4): with a free outer ring nothing else carries
     // the load to ground, so it has no default.
@@ -215,8 +215,8 @@ void ReadOperating(MapReader r, OperatingConditions* o) {
                           ".outer_ring_support is read only with outer_ring_motion: free (a "
                           "fixed outer ring has no support to give)");
   }
-  o->inner_speed = r.Number("inner_speed_rpm", "rpm", kSpeedRpm, {}, kRpmToRadPerS);
-  o->outer_speed = r.Number("outer_speed_rpm", "rpm", kSpeedRpm, 0.0, kRpmToRadPerS);
+  o->inner_speed = r.Number("inner_speed_rpm", "rpm", kSpeedRpm, {}, kRadPerSPerRpm);
+  o->outer_speed = r.Number("outer_speed_rpm", "rpm", kSpeedRpm, 0.0, kRadPerSPerRpm);
   // operating.temperature (DESIGN.md §6's case format) is range-checked and kept for that
   // format, but the model reads the lubricant's temperature per contact
   // (lubrication.ball_race.*_race_temperature); README says so.
@@ -233,8 +233,7 @@ void ReadOperating(MapReader r, OperatingConditions* o) {
   o->unbalance_phase =
       r.Number("unbalance_phase_deg", "deg", Range::Closed(-360.0, 360.0), 0.0, kDegToRad);
   if (o->unbalance_force > 0.0 && o->inner_ring_motion == RingMotion::kPrescribed) {
-    r.problems()->Add(r.mark(), r.path() +
-                                    ".unbalance_force = " + FormatValue(o->unbalance_force) +
+    r.problems()->Add(r.mark(), r.path() + ".unbalance_force = " + FormatValue(o->unbalance_force) +
                                     " N needs inner_ring_motion: free (a prescribed ring does "
                                     "not move under a load)");
   }
@@ -271,7 +270,7 @@ void ReadSchedule(MapReader r, OperatingConditions* o) {
     const double at = p.Number("at", at_unit, at_range);
     OperatingSchedule::Point q = previous;
     if (p.Has("inner_speed_rpm")) {
-      q.inner_speed = p.Number("inner_speed_rpm", "rpm", kSpeedRpm, {}, kRpmToRadPerS);
+      q.inner_speed = p.Number("inner_speed_rpm", "rpm", kSpeedRpm, {}, kRadPerSPerRpm);
     }
     if (p.Has("axial_load")) q.axial_load = p.Number("axial_load", "N", kLoad);
     if (p.Has("radial_load")) q.radial_load = p.Number("radial_load", "N", kLoad);
@@ -292,7 +291,7 @@ void ReadSchedule(MapReader r, OperatingConditions* o) {
         double value, start, scale;  // SI, and SI per unit
       };
       for (const Start& v :
-           {Start{"inner_speed_rpm", "rpm", q.inner_speed, o->inner_speed, kRpmToRadPerS},
+           {Start{"inner_speed_rpm", "rpm", q.inner_speed, o->inner_speed, kRadPerSPerRpm},
             Start{"axial_load", "N", q.axial_load, o->axial_load, 1.0},
             Start{"radial_load", "N", q.radial_load, o->radial_load, 1.0}}) {
         if (p.Has(v.name) && std::isfinite(v.value) && v.value != v.start) {

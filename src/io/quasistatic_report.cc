@@ -7,12 +7,12 @@
 #include <sstream>
 
 #include "src/base/table.h"
+#include "src/base/units.h"
 
 namespace rebdyn {
 namespace {
 
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
-constexpr double kRadPerSToRpm = 60.0 / (2.0 * std::numbers::pi);
 
 // Azimuth in [0, 360) deg.
 double AzimuthDeg(double psi) {
@@ -77,15 +77,15 @@ std::string QuasiStaticReport(const BearingCase& c, const QuasiStaticAnalysis& a
               Sci(b.inner.load, 4), Fixed(b.outer.contact_angle * kRadToDeg, 2),
               Fixed(b.inner.contact_angle * kRadToDeg, 2), Sci(b.outer.max_pressure, 4),
               Sci(b.inner.max_pressure, 4), Sci(b.outer.film, 3), Sci(b.inner.film, 3),
-              Sci(SpinRoll(b.outer), 3), Sci(SpinRoll(b.inner), 3),
-              Fixed(b.orbital_speed * kRadPerSToRpm, 1), Sci(b.power_loss, 3)});
+              Sci(SpinRoll(b.outer), 3), Sci(SpinRoll(b.inner), 3), Fixed(Rpm(b.orbital_speed), 1),
+              Sci(b.power_loss, 3)});
   }
   out << t.Render() << "\n";
 
   out << "Bearing\n";
   TextTable bt({"quantity", "value", "unit"});
   const auto& d = s.ring_displacement;
-  bt.AddRow({"cage speed", Fixed(s.cage_speed * kRadPerSToRpm, 1), "rpm"});
+  bt.AddRow({"cage speed", Fixed(Rpm(s.cage_speed), 1), "rpm"});
   bt.AddRow({"inner-ring axial displacement", Sci(d(0), 4), "m"});
   bt.AddRow({"inner-ring radial displacement (y, z)", Sci(d(1), 4) + ", " + Sci(d(2), 4), "m"});
   bt.AddRow({"inner-ring tilt (y, z)", Sci(d(3) * kRadToDeg, 4) + ", " + Sci(d(4) * kRadToDeg, 4),
@@ -142,7 +142,7 @@ nlohmann::json QuasiStaticJson(const BearingCase& c, const QuasiStaticAnalysis& 
   nlohmann::json j;
   j["case"] = c.name;
   j["speed_hypothesis"] = SpeedHypothesisName(s.speed_hypothesis);
-  j["cage_speed_rpm"] = s.cage_speed * kRadPerSToRpm;
+  j["cage_speed_rpm"] = Rpm(s.cage_speed);
   j["inner_ring_displacement"] = {{"axial", d(0)},
                                   {"radial", std::hypot(d(1), d(2))},
                                   {"y", d(1)},
@@ -194,20 +194,20 @@ nlohmann::json QuasiStaticJson(const BearingCase& c, const QuasiStaticAnalysis& 
                  {"residual_norm", s.newton.residual_norm}};
   nlohmann::json balls = nlohmann::json::array();
   for (const QuasiStaticBall& b : s.balls) {
-    balls.push_back({{"azimuth_deg", AzimuthDeg(b.azimuth)},
-                     {"axial_position_m", b.axial_position},
-                     {"radial_position_m", b.radial_position},
-                     {"orbital_speed_rpm", b.orbital_speed * kRadPerSToRpm},
-                     {"angular_velocity_rpm",
-                      {b.angular_velocity(0) * kRadPerSToRpm, b.angular_velocity(1) * kRadPerSToRpm,
-                       b.angular_velocity(2) * kRadPerSToRpm}},
-                     {"centrifugal_force_N", b.centrifugal_force},
-                     {"gyroscopic_moment_Nm", b.gyroscopic_moment},
-                     {"cage_force_N", b.cage_force},
-                     {"drag_force_N", b.drag_force},
-                     {"power_loss_W", b.power_loss},
-                     {"inner", ContactJson(b.inner)},
-                     {"outer", ContactJson(b.outer)}});
+    balls.push_back(
+        {{"azimuth_deg", AzimuthDeg(b.azimuth)},
+         {"axial_position_m", b.axial_position},
+         {"radial_position_m", b.radial_position},
+         {"orbital_speed_rpm", Rpm(b.orbital_speed)},
+         {"angular_velocity_rpm",
+          {Rpm(b.angular_velocity(0)), Rpm(b.angular_velocity(1)), Rpm(b.angular_velocity(2))}},
+         {"centrifugal_force_N", b.centrifugal_force},
+         {"gyroscopic_moment_Nm", b.gyroscopic_moment},
+         {"cage_force_N", b.cage_force},
+         {"drag_force_N", b.drag_force},
+         {"power_loss_W", b.power_loss},
+         {"inner", ContactJson(b.inner)},
+         {"outer", ContactJson(b.outer)}});
   }
   j["balls"] = balls;
   return j;
@@ -232,8 +232,8 @@ std::string StiffnessReport(const BearingCase& c, const std::vector<StiffnessAtS
       << "K = -d(ball loads on the inner ring)/d(inner-ring displacement), balls in equilibrium\n"
       << "rows F_x, F_y, F_z [N], M_y, M_z [N m]; columns x, y, z [m], tilt_y, tilt_z [rad]\n";
   for (const StiffnessAtSpeed& p : points) {
-    out << "\ninner-ring speed " << Fixed(p.inner_speed * kRadPerSToRpm, 1) << " rpm, cage speed "
-        << Fixed(p.solution.cage_speed * kRadPerSToRpm, 1) << " rpm, speed hypothesis "
+    out << "\ninner-ring speed " << Fixed(Rpm(p.inner_speed), 1) << " rpm, cage speed "
+        << Fixed(Rpm(p.solution.cage_speed), 1) << " rpm, speed hypothesis "
         << SpeedHypothesisName(p.solution.speed_hypothesis) << "\n";
     TextTable t({"", "x", "y", "z", "tilt_y", "tilt_z"});
     for (int i = 0; i < 5; ++i) {
@@ -283,9 +283,9 @@ nlohmann::json StiffnessJson(const BearingCase& c, const std::vector<StiffnessAt
     for (int i = 0; i < 5; ++i) {
       matrix.push_back({k(i, 0), k(i, 1), k(i, 2), k(i, 3), k(i, 4)});
     }
-    list.push_back({{"inner_speed_rpm", p.inner_speed * kRadPerSToRpm},
+    list.push_back({{"inner_speed_rpm", Rpm(p.inner_speed)},
                     {"speed_hypothesis", SpeedHypothesisName(p.solution.speed_hypothesis)},
-                    {"cage_speed_rpm", p.solution.cage_speed * kRadPerSToRpm},
+                    {"cage_speed_rpm", Rpm(p.solution.cage_speed)},
                     {"inner_ring_displacement",
                      {{"axial", d(0)},
                       {"y", d(1)},
@@ -305,7 +305,7 @@ nlohmann::json StiffnessJson(const BearingCase& c, const std::vector<StiffnessAt
   if (!points.empty()) {
     const StiffnessAtSpeed& p = points.front();
     const RingStiffnessMatrix& k = p.stiffness;
-    j["inner_speed_rpm"] = p.inner_speed * kRadPerSToRpm;
+    j["inner_speed_rpm"] = Rpm(p.inner_speed);
     j["stiffness_axial_N_m"] = k(0, 0);
     j["stiffness_radial_yy_N_m"] = k(1, 1);
     j["stiffness_radial_zz_N_m"] = k(2, 2);

@@ -28,6 +28,9 @@ class IdaIntegrator::Impl {
   std::string last_error, last_message;
   IntegratorStats before_restarts;  // counters up to the last restart (IDAReInit zeroes IDA's)
   std::vector<std::string> notes;
+  RootFunction roots;
+  bool restart_at_roots{false};
+  long roots_found{0};
 
   static int Residual(double t, N_Vector y, N_Vector yp, N_Vector r, void* data) {
     auto* self = static_cast<Impl*>(data);
@@ -46,6 +49,14 @@ class IdaIntegrator::Impl {
       self->system->JacobianPattern().WriteStructure(j);
       self->system->Jacobian(t, cj, N_VGetArrayPointer(y), N_VGetArrayPointer(yp),
                              SUNSparseMatrix_Data(j));
+      return 0;
+    });
+  }
+
+  static int Root(double t, N_Vector y, N_Vector /*yp*/, double* g, void* data) {
+    auto* self = static_cast<Impl*>(data);
+    return GuardedCallback(&self->last_error, "root function", [&] {
+      self->roots(t, N_VGetArrayPointer(y), g);
       return 0;
     });
   }
@@ -144,8 +155,7 @@ IdaIntegrator::IdaIntegrator(DaeSystem& system, const IntegratorState& start,
   check(IDASetMaxOrd(d.mem, o.max_order), "IDASetMaxOrd");
   check(IDASetDeltaCjLSetup(d.mem, o.delta_cj_setup), "IDASetDeltaCjLSetup");
   check(IDASetMaxNonlinIters(d.mem, o.max_nonlinear_iterations), "IDASetMaxNonlinIters");
-  check(IDASetNonlinConvCoef(d.mem, o.nonlinear_convergence_coefficient),
-        "IDASetNonlinConvCoef");
+  check(IDASetNonlinConvCoef(d.mem, o.nonlinear_convergence_coefficient), "IDASetNonlinConvCoef");
   if (o.initial_step > 0) check(IDASetInitStep(d.mem, o.initial_step), "IDASetInitStep");
   if (o.max_step > 0) check(IDASetMaxStep(d.mem, o.max_step), "IDASetMaxStep");
   d.nnz = pattern.nonzeros();
@@ -176,6 +186,22 @@ void IdaIntegrator::Advance(double t_out, IntegratorState* state) {
   for (;;) {
     const int flag =
         IDASolve(d.mem, t_out, &t, d.y.get(), d.yp.get(), observer_ ? IDA_ONE_STEP : IDA_NORMAL);
+    if (flag == IDA_ROOT_RETURN) {
+      ++d.roots_found;
+      if (d.restart_at_roots) {
+        // The restart's first step: the last one (IDA's own estimate from y' fails the error
+        // test at a contact onset).
+        double last_step = 0.0;
+        IDAGetLastStep(d.mem, &last_step);
+        d.before_restarts = d.before_restarts + d.Counters();
+        CheckSundials(IDAReInit(d.mem, t, d.y.get(), d.yp.get()), "IDAReInit",
+                      IDAGetReturnFlagName);
+        CheckSundials(IDASetInitStep(d.mem, last_step), "IDASetInitStep", IDAGetReturnFlagName);
+        CheckSundials(IDASetStopTime(d.mem, t_out), "IDASetStopTime", IDAGetReturnFlagName);
+      }
+      if (observer_) observer_(t, N_VGetArrayPointer(d.y.get()));
+      continue;
+    }
     if (flag >= 0) {
       if (!observer_) break;
       observer_(t, N_VGetArrayPointer(d.y.get()));
@@ -193,6 +219,17 @@ void IdaIntegrator::Advance(double t_out, IntegratorState* state) {
     CheckSundials(IDASetStopTime(d.mem, t_out), "IDASetStopTime", IDAGetReturnFlagName);
   }
   d.Get(t, state);
+}
+
+void IdaIntegrator::SetRootFunctions(int count, RootFunction g, bool restart) {
+  Impl& d = *impl_;
+  if (count < 0 || (count > 0 && !g)) {
+    throw std::invalid_argument("IDA root functions: count must be >= 0, with a function if > 0");
+  }
+  d.roots = std::move(g);
+  d.restart_at_roots = restart;
+  CheckSundials(IDARootInit(d.mem, count, count > 0 ? Impl::Root : nullptr), "IDARootInit",
+                IDAGetReturnFlagName);
 }
 
 std::vector<std::string> IdaIntegrator::TakeNotes() { return std::exchange(impl_->notes, {}); }
@@ -224,7 +261,9 @@ Eigen::VectorXd IdaIntegrator::WeightedLocalErrors() const {
 }
 
 IntegratorStats IdaIntegrator::Stats() const {
-  return impl_->before_restarts + impl_->Counters();
+  IntegratorStats s = impl_->before_restarts + impl_->Counters();
+  s.roots = impl_->roots_found;
+  return s;
 }
 
 IntegratorStats IdaIntegrator::Impl::Counters() const {

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <memory>
 
 #include "src/numerics/time_integrator.h"
@@ -32,6 +33,12 @@ class IdaIntegrator : public TimeIntegrator {
   IntegratorStats Stats() const override;
   const char* name() const override { return "IDA + KLU"; }
   std::vector<std::string> TakeNotes() override;
+  // Root functions g(t, y) (IDARootInit, `count` of them): IDA locates each sign change of a
+  // g_i within its step and stops there (counted in Stats().roots); with `restart`, IDA then
+  // restarts at the root (IDAReInit: order 1, a fresh history), so that no BDF history
+  // straddles the event. count = 0 removes them.
+  using RootFunction = std::function<void(double t, const double* y, double* g)>;
+  void SetRootFunctions(int count, RootFunction g, bool restart);
   // |estimated local error| × error weight per component for the last step (IDAGetEstLocalErrors
   // × IDAGetErrWeights): entries near 1 are the ones that limit the step size.
   Eigen::VectorXd WeightedLocalErrors() const;

@@ -165,6 +165,7 @@ NewtonResult SolveNonlinearSystem(const NonlinearSystem& system, Eigen::VectorXd
   result.flag_name = name ? name : std::to_string(result.flag);
   std::free(name);
   result.converged = result.flag >= 0;
+  result.iteration_limit = result.flag == KIN_MAXITER_REACHED;
   KINGetNumNonlinSolvIters(mem.get(), &result.iterations);
   KINGetNumFuncEvals(mem.get(), &result.residual_evaluations);
   KINGetNumJacEvals(mem.get(), &result.jacobian_evaluations);

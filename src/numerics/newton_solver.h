@@ -36,9 +36,10 @@ struct NewtonOptions {
 
 struct NewtonResult {
   bool converged{false};
-  int flag{0};            // KINSol return flag
-  std::string flag_name;  // e.g. KIN_SUCCESS
-  long iterations{0};     // nonlinear iterations
+  bool iteration_limit{false};  // stopped at options.max_iterations (KIN_MAXITER_REACHED)
+  int flag{0};                  // KINSol return flag
+  std::string flag_name;        // e.g. KIN_SUCCESS
+  long iterations{0};           // nonlinear iterations
   long residual_evaluations{0};
   long jacobian_evaluations{0};
   long backtracks{0};               // line-search backtracks

@@ -25,6 +25,7 @@ IntegratorStats operator+(const IntegratorStats& a, const IntegratorStats& b) {
   s.error_test_failures += a.error_test_failures;
   s.linear_setups += a.linear_setups;
   s.restarts += a.restarts;
+  s.roots += a.roots;
   return s;
 }
 

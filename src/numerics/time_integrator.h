@@ -95,8 +95,9 @@ struct IntegratorStats {
   long error_test_failures{0};
   long linear_setups{0};
   double last_step{0};
-  long restarts{0};  // IDA: restarts after a fold of the algebraic equations (RejoinAlgebraic)
-  int last_order{0};          // BDF (CVODE, IDA): order of the last step; ERK: 5
+  long restarts{0};   // IDA: restarts after a fold of the algebraic equations (RejoinAlgebraic)
+  long roots{0};      // IDA: roots of IdaIntegrator::SetRootFunctions found
+  int last_order{0};  // BDF (CVODE, IDA): order of the last step; ERK: 5
   long jacobian_nonzeros{0};  // BDF, IDA: entries of the sparse pattern
 };
 

@@ -529,28 +529,88 @@ Eigen::VectorXd ResidualScale(const QuasiStaticProblem& problem, const BearingMo
   return fs;
 }
 
+std::string SolveFailure(Stage stage, const NewtonResult& r) {
+  std::ostringstream msg;
+  msg << "quasi-static solution failed (" << StageName(stage.hypothesis) << ", speed "
+      << 100.0 * stage.speed_fraction << " % of operating): KINSol returned " << r.flag_name
+      << " after " << r.iterations << " iterations, scaled residual " << r.residual_norm;
+  if (!r.last_solver_message.empty()) msg << "; " << r.last_solver_message;
+  if (!r.last_callback_error.empty()) msg << "; last model error: " << r.last_callback_error;
+  return msg.str();
+}
+
 NewtonResult Solve(const QuasiStaticProblem& problem, const BearingModel& model,
                    const QuasiStaticOptions& options, Eigen::VectorXd* x, Stage stage) {
   Eigen::VectorXd xs, fs;
   Scales(problem, model, &xs, &fs);
-  NewtonOptions no = options.newton;
-  const NewtonResult r = SolveNonlinearSystem(problem, x, xs, fs, no);
-  if (!r.converged) {
-    std::ostringstream msg;
-    msg << "quasi-static solution failed (" << StageName(stage.hypothesis) << ", speed "
-        << 100.0 * stage.speed_fraction << " % of operating): KINSol returned " << r.flag_name
-        << " after " << r.iterations << " iterations, scaled residual " << r.residual_norm;
-    if (!r.last_solver_message.empty()) msg << "; " << r.last_solver_message;
-    if (!r.last_callback_error.empty()) msg << "; last model error: " << r.last_callback_error;
-    throw SolverError(msg.str());
-  }
+  const NewtonResult r = SolveNonlinearSystem(problem, x, xs, fs, options.newton);
+  if (!r.converged) throw SolverError(SolveFailure(stage, r));
   return r;
+}
+
+// One pseudo-transient step of `iterations` Newton iterations (Kelley & Keyes 1998 take one),
+// or solved to convergence (iterations = 0). A short step counts as taken when KINSOL
+// converged or ran out of iterations with its line search satisfied (KIN_MAXITER_REACHED).
+// On failure *x is left where it was.
+NewtonResult PseudoStep(const QuasiStaticProblem& problem, const BearingModel& model,
+                        const QuasiStaticOptions& options, int iterations, Eigen::VectorXd* x) {
+  Eigen::VectorXd xs, fs;
+  Scales(problem, model, &xs, &fs);
+  NewtonOptions newton = options.newton;
+  if (iterations > 0) newton.max_iterations = iterations;
+  const Eigen::VectorXd start = *x;
+  NewtonResult r = SolveNonlinearSystem(problem, x, xs, fs, newton);
+  if (iterations > 0 && r.iteration_limit) r.converged = x->allFinite();
+  if (!r.converged) *x = start;
+  return r;
+}
+
+// Pseudo-transient continuation of the traction problem from *x (Kelley & Keyes 1998): Δτ grows
+// by switched evolution relaxation, Δτ_k+1 = Δτ_k ‖F_k−1‖/‖F_k‖ (between ×1.25 and ×4), the
+// steady problem takes over once ‖F‖ is small. With `iterations` > 0 each pseudo-step takes that
+// many Newton iterations, and the first step that fails returns false (the caller starts over
+// with converged steps); with 0 each step is solved to convergence and a failed one is retried
+// with Δτ/4, up to pseudo_max_failures times (then it throws).
+bool PseudoTransient(QuasiStaticProblem& problem, const BearingModel& model,
+                     const QuasiStaticOptions& options, int iterations, Eigen::VectorXd* x,
+                     QuasiStaticSolution* sol) {
+  Eigen::VectorXd previous = *x;
+  Eigen::VectorXd f;
+  const Eigen::VectorXd f_scale = ResidualScale(problem, model);
+  problem.Residual(*x, &f);
+  double norm = f.cwiseProduct(f_scale).lpNorm<Eigen::Infinity>();
+  double dt = options.pseudo_time_step;
+  int failures = 0;
+  while (norm > options.pseudo_switch_residual && sol->pseudo_steps < options.pseudo_max_steps) {
+    problem.SetPseudoTransient(&previous, dt);
+    const NewtonResult step = PseudoStep(problem, model, options, iterations, x);
+    sol->total_iterations += step.iterations;
+    if (!step.converged) {
+      if (iterations > 0) return false;
+      if (++failures > options.pseudo_max_failures) {
+        problem.SetPseudoTransient(nullptr, 0.0);
+        throw SolverError(SolveFailure(problem.stage(), step));
+      }
+      dt *= 0.25;
+      continue;
+    }
+    ++sol->pseudo_steps;
+    previous = *x;
+    problem.SetPseudoTransient(nullptr, 0.0);
+    problem.Residual(*x, &f);
+    const double new_norm = f.cwiseProduct(f_scale).lpNorm<Eigen::Infinity>();
+    dt *= std::clamp(norm / new_norm, 1.25, 4.0);
+    norm = new_norm;
+  }
+  problem.SetPseudoTransient(nullptr, 0.0);
+  return true;
 }
 
 }  // namespace
 
 std::string QuasiStaticOptions::IsValid() const {
   if (speed_steps < 1) return "speed_steps must be >= 1";
+  if (pseudo_newton_iterations < 0) return "pseudo_newton_iterations must be >= 0";
   return newton.IsValid();
 }
 
@@ -689,39 +749,32 @@ QuasiStaticSolution SolveQuasiStatic(const BearingModel& model, const QuasiStati
                    &sol.total_iterations, &sol.newton);
   const QuasiStaticProblem& problem = *problem_ptr;
   if (problem.stage().hypothesis == SpeedHypothesis::kTraction) {
-    // Pseudo-transient continuation from the race-control start (Kelley & Keyes 1998): Δτ
-    // grows by switched evolution relaxation, Δτ_k+1 = Δτ_k ‖F_k−1‖/‖F_k‖ (between ×1.25 and ×4),
-    // and is cut by 4 when a pseudo-step fails; the steady problem takes over once ‖F‖ is small.
-    Eigen::VectorXd previous = xt;
-    Eigen::VectorXd f;
-    const Eigen::VectorXd f_scale = ResidualScale(problem, model);
-    problem.Residual(xt, &f);
-    double norm = f.cwiseProduct(f_scale).lpNorm<Eigen::Infinity>();
-    double dt = options.pseudo_time_step;
-    int failures = 0;
-    while (norm > options.pseudo_switch_residual && sol.pseudo_steps < options.pseudo_max_steps) {
-      problem_ptr->SetPseudoTransient(&previous, dt);
+    // Pseudo-transient continuation from the race-control start, with short steps first; if
+    // one of them, or the steady solve after them, fails: again from the start with every
+    // pseudo-step solved to convergence (the slower path, robust where the short one is not).
+    const Eigen::VectorXd race_start = xt;
+    bool solved = false;
+    if (options.pseudo_newton_iterations > 0 &&
+        PseudoTransient(*problem_ptr, model, options, options.pseudo_newton_iterations, &xt,
+                        &sol)) {
       try {
         sol.newton = Solve(problem, model, options, &xt, problem.stage());
+        solved = true;
       } catch (const SolverError&) {
-        if (++failures > options.pseudo_max_failures) throw;
-        xt = previous;
-        dt *= 0.25;
-        continue;
       }
       sol.total_iterations += sol.newton.iterations;
-      ++sol.pseudo_steps;
-      previous = xt;
-      problem_ptr->SetPseudoTransient(nullptr, 0.0);
-      problem.Residual(xt, &f);
-      const double new_norm = f.cwiseProduct(f_scale).lpNorm<Eigen::Infinity>();
-      dt *= std::clamp(norm / new_norm, 1.25, 4.0);
-      norm = new_norm;
     }
-    problem_ptr->SetPseudoTransient(nullptr, 0.0);
+    if (!solved) {
+      xt = race_start;
+      sol.pseudo_steps = 0;
+      PseudoTransient(*problem_ptr, model, options, 0, &xt, &sol);
+      sol.newton = Solve(problem, model, options, &xt, problem.stage());
+      sol.total_iterations += sol.newton.iterations;
+    }
+  } else {
+    sol.newton = Solve(problem, model, options, &xt, problem.stage());
+    sol.total_iterations += sol.newton.iterations;
   }
-  sol.newton = Solve(problem, model, options, &xt, problem.stage());
-  sol.total_iterations += sol.newton.iterations;
 
   CollectSolution(problem, model, options, xt, &sol);
   return sol;

@@ -54,6 +54,9 @@ struct QuasiStaticOptions {
   double pseudo_time_step{1e-6};
   double pseudo_switch_residual{1e-6};  // scaled ‖F‖∞ below which plain Newton takes over [-]
   int pseudo_max_steps{400};
+  // Newton iterations per pseudo-transient step; 0: each step solved to convergence (the
+  // fallback when a short step fails) [-]
+  int pseudo_newton_iterations{1};
   int pseudo_max_failures{20};
   NewtonOptions newton;
 
@@ -163,11 +166,11 @@ Eigen::MatrixXd ImplicitFunctionDerivative(const Eigen::MatrixXd& unknowns_jacob
 // one Jet evaluation along (dx/dθ_i, e_i). Each gradient is a row of k entries,
 // [output unit per parameter unit].
 struct TractionSensitivity {
-  std::vector<std::string> parameters;  // θ keys
-  Eigen::MatrixXd unknowns;             // dx/dθ [n × k]
-  Eigen::RowVectorXd cage_speed;        // dω_c/dθ [rad/s]
-  Eigen::RowVectorXd power_loss;        // of QuasiStaticSolution::power_loss [W]
-  Eigen::RowVectorXd torque;            // [N m]
+  std::vector<std::string> parameters;     // θ keys
+  Eigen::MatrixXd unknowns;                // dx/dθ [n × k]
+  Eigen::RowVectorXd cage_speed;           // dω_c/dθ [rad/s]
+  Eigen::RowVectorXd power_loss;           // of QuasiStaticSolution::power_loss [W]
+  Eigen::RowVectorXd torque;               // [N m]
   Eigen::RowVectorXd inner_contact_angle;  // of the mean over the balls [rad]
   Eigen::RowVectorXd outer_contact_angle;  // [rad]
   // Per ball [Z × k]: spin ω_s and roll ω_roll of each contact (BallRaceContact) [rad/s].

@@ -7,11 +7,10 @@
 #include <stdexcept>
 
 #include "src/analysis/spectrum.h"
+#include "src/base/units.h"
 
 namespace rebdyn {
 namespace {
-
-constexpr double kRadPerSToRpm = 60.0 / (2.0 * std::numbers::pi);
 
 // spin/|roll| and its gradient from those of spin and roll.
 UncertainQuantity SpinToRoll(const std::string& key, const std::string& label, double spin,
@@ -28,8 +27,8 @@ UncertainQuantity SpinToRoll(const std::string& key, const std::string& label, d
 
 }  // namespace
 
-UncertainQuantity UncertainValue(std::string key, std::string label, std::string unit,
-                                 double value, const Eigen::RowVectorXd& gradient,
+UncertainQuantity UncertainValue(std::string key, std::string label, std::string unit, double value,
+                                 const Eigen::RowVectorXd& gradient,
                                  const Eigen::MatrixXd& covariance) {
   UncertainQuantity q;
   q.key = std::move(key);
@@ -87,32 +86,31 @@ TractionUncertainty PropagateTractionUncertainty(const BearingModel& model,
   const double wc = solution.cage_speed;
   const double we = epicyclic.a;
   const double skid = we != 0.0 ? 1.0 - wc / we : 0.0;
-  const Eigen::RowVectorXd d_skid = we != 0.0
-                                        ? Eigen::RowVectorXd(-s.cage_speed / we +
-                                                             (wc / (we * we)) * d_epicyclic)
-                                        : Eigen::RowVectorXd::Zero(k);
-  u.bearing.push_back(UncertainValue("cage_speed_rpm", "cage speed", "rpm", wc * kRadPerSToRpm,
-                                     s.cage_speed * kRadPerSToRpm, c));
-  u.bearing.push_back(UncertainValue("cage_skid", "cage skid 1 - w_c/w_epicyclic", "-", skid,
-                                     d_skid, c));
+  const Eigen::RowVectorXd d_skid =
+      we != 0.0 ? Eigen::RowVectorXd(-s.cage_speed / we + (wc / (we * we)) * d_epicyclic)
+                : Eigen::RowVectorXd::Zero(k);
   u.bearing.push_back(
-      UncertainValue("power_loss_W", "net bearing loss", "W", solution.power_loss, s.power_loss, c));
+      UncertainValue("cage_speed_rpm", "cage speed", "rpm", Rpm(wc), Rpm(1.0) * s.cage_speed, c));
+  u.bearing.push_back(
+      UncertainValue("cage_skid", "cage skid 1 - w_c/w_epicyclic", "-", skid, d_skid, c));
+  u.bearing.push_back(UncertainValue("power_loss_W", "net bearing loss", "W", solution.power_loss,
+                                     s.power_loss, c));
   u.bearing.push_back(
       UncertainValue("torque_Nm", "bearing torque", "N m", solution.torque, s.torque, c));
   for (size_t j = 0; j < solution.balls.size(); ++j) {
     const QuasiStaticBall& b = solution.balls[j];
     const auto r = static_cast<Eigen::Index>(j);
     BallUncertainty bu;
-    bu.inner_spin = UncertainValue("spin_rad_s", "inner spin", "rad/s", b.inner.spin,
-                                   s.inner_spin.row(r), c);
-    bu.inner_roll = UncertainValue("roll_rad_s", "inner roll", "rad/s", b.inner.roll,
-                                   s.inner_roll.row(r), c);
+    bu.inner_spin =
+        UncertainValue("spin_rad_s", "inner spin", "rad/s", b.inner.spin, s.inner_spin.row(r), c);
+    bu.inner_roll =
+        UncertainValue("roll_rad_s", "inner roll", "rad/s", b.inner.roll, s.inner_roll.row(r), c);
     bu.inner_spin_to_roll = SpinToRoll("spin_to_roll", "inner spin/roll", b.inner.spin,
                                        b.inner.roll, s.inner_spin.row(r), s.inner_roll.row(r), c);
-    bu.outer_spin = UncertainValue("spin_rad_s", "outer spin", "rad/s", b.outer.spin,
-                                   s.outer_spin.row(r), c);
-    bu.outer_roll = UncertainValue("roll_rad_s", "outer roll", "rad/s", b.outer.roll,
-                                   s.outer_roll.row(r), c);
+    bu.outer_spin =
+        UncertainValue("spin_rad_s", "outer spin", "rad/s", b.outer.spin, s.outer_spin.row(r), c);
+    bu.outer_roll =
+        UncertainValue("roll_rad_s", "outer roll", "rad/s", b.outer.roll, s.outer_roll.row(r), c);
     bu.outer_spin_to_roll = SpinToRoll("spin_to_roll", "outer spin/roll", b.outer.spin,
                                        b.outer.roll, s.outer_spin.row(r), s.outer_roll.row(r), c);
     u.balls.push_back(std::move(bu));

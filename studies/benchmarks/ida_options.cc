@@ -6,7 +6,8 @@
 // in residual-equivalents, residuals + Jacobians × (the Jacobian's cost in residuals, timed in this
 // run), which does not depend on what else the machine runs; and the change of the mean cage
 // speed and of the RMS pocket force over the second half against the default variant.
-// Usage: ida_options [CASE.yaml] [REVS]
+// Usage: ida_options [CASE.yaml] [REVS] [FILTER] (FILTER: run the default and the variants whose
+// name contains it)
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -16,6 +17,7 @@
 
 #include "src/dynamics/formulations.h"
 #include "src/io/case_reader.h"
+#include "src/numerics/ida_integrator.h"
 #include "src/quasistatic/analysis.h"
 
 namespace {
@@ -28,13 +30,16 @@ struct Variant {
   int max_nonlinear_iterations{4};
   double nonlinear_convergence_coefficient{0.33};
   double delta_cj_setup{0.9};
+  // IDA root functions at the pockets' contact onset (every ball's gap h = 0): kNone, stop at
+  // each root only (kStop), or stop and restart IDA there (kRestart, a fresh BDF history).
+  enum class PocketRoots { kNone, kStop, kRestart } pocket_roots{PocketRoots::kNone};
 };
 
 struct Outcome {
   IntegratorStats stats;
   double wall{0};
-  double cage_speed{0};   // mean over the second half [rad/s]
-  double pocket_rms{0};   // RMS of every pocket's force over the second half [N]
+  double cage_speed{0};  // mean over the second half [rad/s]
+  double pocket_rms{0};  // RMS of every pocket's force over the second half [N]
 };
 
 Outcome Run(const BearingModel& model, const QuasiStaticSolution& qs, const Variant& v,
@@ -54,6 +59,17 @@ Outcome Run(const BearingModel& model, const QuasiStaticSolution& qs, const Vari
   IntegratorState state;
   StartReport report;
   auto ida = dae.Start("ida", io, c.solver.output_interval, qs, &state, &report);
+  if (v.pocket_roots != Variant::PocketRoots::kNone) {
+    const int balls = system.layout().balls();
+    const double length = system.scales().length;
+    dynamic_cast<IdaIntegrator&>(*ida).SetRootFunctions(
+        balls,
+        [&system, balls, length](double t, const double* y, double* g) {
+          for (int j = 0; j < balls; ++j)
+            g[j] = system.PocketDiagnostics(j, t, y, nullptr).gap / length;
+        },
+        v.pocket_roots == Variant::PocketRoots::kRestart);
+  }
   const long samples = static_cast<long>(revs * tau_rev / c.solver.output_interval);
   Outcome out;
   double speed_sum = 0.0, pocket_sum = 0.0;
@@ -97,6 +113,7 @@ int main(int argc, char** argv) {
                                ? argv[1]
                                : std::string(REBDYN_SOURCE_DIR) + "/data/cases/engine_100mm.yaml";
   const double revs = argc > 2 ? std::stod(argv[2]) : 7.0;
+  const std::string filter = argc > 3 ? argv[3] : "";
   const BearingCase c = ReadCaseFile(path);
   const BearingModel model(c, QuasiStaticModelOptions(c));
   const QuasiStaticSolution qs = SolveQuasiStatic(model);
@@ -125,14 +142,18 @@ int main(int argc, char** argv) {
       {"dcj 0.5", 5, 4, 0.33, 0.5},
       {"dcj 0.99 (IDA takes [0, 1))", 5, 4, 0.33, 0.99},
       {"max order 3, coefficient 1.0", 3, 4, 1.0},
+      {"roots at pocket onset, stop", 5, 4, 0.33, 0.9, Variant::PocketRoots::kStop},
+      {"roots at pocket onset, restart", 5, 4, 0.33, 0.9, Variant::PocketRoots::kRestart},
   };
   std::printf(
       "| variant | steps/rev | residuals/rev | Jacobians/rev | Newton its/rev | conv. fails | "
-      "err. fails | restarts | cost/rev [residuals] | cost vs default | wall [s] | cage speed "
-      "change | pocket RMS change |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+      "err. fails | restarts | roots/rev | cost/rev [residuals] | cost vs default | wall [s] | "
+      "cage speed "
+      "change | pocket RMS change |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   Outcome reference;
   double reference_cost = 0.0;
   for (size_t i = 0; i < variants.size(); ++i) {
+    if (i > 0 && std::string(variants[i].name).find(filter) == std::string::npos) continue;
     Outcome o;
     try {
       o = Run(model, qs, variants[i], revs);
@@ -146,12 +167,13 @@ int main(int argc, char** argv) {
       reference = o;
       reference_cost = cost;
     }
-    std::printf("| %s | %.0f | %.0f | %.1f | %.0f | %ld | %ld | %ld | %.0f | %.2f | %.2f | %.1e | %.1e |\n",
-                variants[i].name, s.steps / revs, s.rhs_evaluations / revs,
-                s.jacobian_evaluations / revs, s.nonlinear_iterations / revs,
-                s.nonlinear_failures, s.error_test_failures, s.restarts, cost,
-                cost / reference_cost, o.wall, o.cage_speed / reference.cage_speed - 1.0,
-                o.pocket_rms / reference.pocket_rms - 1.0);
+    std::printf(
+        "| %s | %.0f | %.0f | %.1f | %.0f | %ld | %ld | %ld | %.1f | %.0f | %.2f | %.2f | %.1e | "
+        "%.1e |\n",
+        variants[i].name, s.steps / revs, s.rhs_evaluations / revs, s.jacobian_evaluations / revs,
+        s.nonlinear_iterations / revs, s.nonlinear_failures, s.error_test_failures, s.restarts,
+        s.roots / revs, cost, cost / reference_cost, o.wall,
+        o.cage_speed / reference.cage_speed - 1.0, o.pocket_rms / reference.pocket_rms - 1.0);
     std::fflush(stdout);
   }
   return 0;

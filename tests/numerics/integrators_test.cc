@@ -7,7 +7,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -394,6 +393,43 @@ double FixedStepOscillatorError(bool erk, double h) {
   auto integrator = erk ? MakeErkIntegrator(osc, s, o) : MakeBdfIntegrator(osc, s, o);
   integrator->Advance(1.0, &s);
   return (s.y - osc.Exact(1.0)).norm();
+}
+
+// IDA's root functions: cos(2πt) crosses zero at t = 1/4, 3/4, 5/4 and 7/4 in [0, 2]. Stopping
+// at the roots leaves IDA's steps as they were (the same final state, bit for bit); restarting
+// there finds the same roots and keeps the error within the tolerance.
+TEST(IdaRootFunctions, StopAtEveryZeroOfTheOscillatorAndRestartThere) {
+  auto run = [](int roots, bool restart, IntegratorStats* stats) {
+    Oscillator osc(2.0 * std::numbers::pi);
+    OdeAsDae dae(osc);
+    IntegratorState s{0.0, Eigen::Vector2d(1.0, 0.0), Eigen::Vector2d::Zero()};
+    osc.Rhs(0.0, s.y.data(), s.yp.data());
+    IntegratorOptions o;
+    o.rtol = 1e-8;
+    o.atol = Eigen::Vector2d::Constant(1e-10);
+    IdaIntegrator ida(dae, s, o);
+    ida.SetRootFunctions(
+        roots, [](double, const double* y, double* g) { g[0] = y[0]; }, restart);
+    ida.Advance(2.0, &s);
+    *stats = ida.Stats();
+    return s;
+  };
+  IntegratorStats plain, stop, restart;
+  const IntegratorState a = run(0, false, &plain);
+  const IntegratorState b = run(1, false, &stop);
+  const IntegratorState c = run(1, true, &restart);
+  EXPECT_EQ(plain.roots, 0);
+  EXPECT_EQ(stop.roots, 4);
+  EXPECT_EQ(restart.roots, 4);
+  EXPECT_EQ(a.y, b.y);  // stopping at a root changes no step
+  EXPECT_EQ(plain.steps, stop.steps);
+  const Eigen::Vector2d exact = Oscillator(2.0 * std::numbers::pi).Exact(2.0);
+  EXPECT_LT((c.y - exact).norm(), 1e-5);
+  EXPECT_GT(restart.steps, plain.steps);  // each restart begins again at order 1
+  Oscillator osc(1.0);
+  OdeAsDae dae(osc);
+  IdaIntegrator ida(dae, {0.0, Eigen::Vector2d(1.0, 0.0), Eigen::Vector2d(0.0, -1.0)}, {});
+  EXPECT_THROW(ida.SetRootFunctions(1, nullptr, false), std::invalid_argument);
 }
 
 TEST(FixedStepOrder, DormandPrinceIsFifthOrder) {

@@ -138,6 +138,35 @@ TEST(QuasiStatic, TractionSolutionConvergesOverSpeedsAndLoads) {
   }
 }
 
+// The pseudo-transient continuation with one Newton iteration per step (the default) reaches
+// the solution of the one that solves every step to convergence, in fewer iterations; where a
+// short step fails (a first step of 1e-4 s on the engine case), it starts over with converged
+// steps and gives exactly their solution.
+TEST(QuasiStatic, ShortPseudoTransientStepsReachTheConvergedStepsSolution) {
+  const BearingCase c = EngineCase(18000, 4500, 20000);
+  const BearingModel model(c, QuasiStaticModelOptions(c));
+  QuasiStaticOptions converged;
+  converged.pseudo_newton_iterations = 0;
+  const QuasiStaticSolution a = SolveQuasiStatic(model, converged);
+  const QuasiStaticSolution b = SolveQuasiStatic(model);
+  EXPECT_LT(b.total_iterations, a.total_iterations / 2) << a.total_iterations;
+  EXPECT_NEAR(b.cage_speed, a.cage_speed, 1e-10 * a.cage_speed);
+  for (size_t j = 0; j < a.balls.size(); ++j) {
+    EXPECT_NEAR(b.balls[j].inner.load, a.balls[j].inner.load, 1e-9 * a.balls[j].inner.load) << j;
+    EXPECT_NEAR(b.balls[j].orbital_speed, a.balls[j].orbital_speed, 1e-10 * a.cage_speed) << j;
+  }
+  converged.pseudo_time_step = 1e-4;
+  QuasiStaticOptions fallback;
+  fallback.pseudo_time_step = 1e-4;
+  const QuasiStaticSolution d = SolveQuasiStatic(model, converged);
+  const QuasiStaticSolution e = SolveQuasiStatic(model, fallback);
+  EXPECT_GT(e.total_iterations, d.total_iterations);  // the failed short steps cost iterations
+  EXPECT_EQ(e.pseudo_steps, d.pseudo_steps);
+  EXPECT_EQ(e.cage_speed, d.cage_speed);
+  for (size_t j = 0; j < d.balls.size(); ++j)
+    EXPECT_EQ(e.balls[j].inner.load, d.balls[j].inner.load);
+}
+
 // Largest |J_ad − J_fd| relative to each row's largest entry, with Richardson-extrapolated
 // central differences and steps chosen per kind of unknown (positions 1e-8 m, speeds
 // 1e-3 rad/s, forces 1e-4 N).
@@ -246,7 +275,8 @@ TEST_F(SeedAppendixA, OuterContactAngleOfBallOne) {
 
 TEST_F(SeedAppendixA, InnerRingOperatingFitAndHoopStresses) {
   const MountedBearing& m = analysis_->mounting;
-  EXPECT_NEAR(m.inner_fit, 9.767e-7, 0.05 * 9.767e-7);  // ours 9.47e-7 (−3 %, docs/physics.md §14.4)
+  EXPECT_NEAR(m.inner_fit, 9.767e-7,
+              0.05 * 9.767e-7);  // ours 9.47e-7 (−3 %, docs/physics.md §14.4)
   EXPECT_NEAR(m.inner_ring_hoop_stress, 1.183e8, 0.01 * 1.183e8);
   // Cage hoop ∝ ω_c²: ours at 8985 rpm is (8985/8841)² = 1.033 × the seed's 3.511e7.
   EXPECT_NEAR(m.cage_hoop_stress, 3.511e7, 0.05 * 3.511e7);
@@ -288,9 +318,11 @@ TEST(EngineCaseCode3Constants, PortConstantsAtTheSeedTemperatureAndTheirCageSpee
   c.lubricant = ReadLubricantFile(std::string(REBDYN_SOURCE_DIR) +
                                   "/data/lubricants/mil_l_7808_baomaokuan.yaml");
   const Code3TractionParams& p = c.lubricant.code3;
-  // Oil_properties.py: trac_vis = 0.11431 exp(0.033723 (313 − T)), trac_beta = 0.041745 (T/313)^0.60873.
+  // Oil_properties.py: trac_vis = 0.11431 exp(0.033723 (313 − T)), trac_beta = 0.041745
+  // (T/313)^0.60873.
   EXPECT_NEAR(p.traction_viscosity, 0.11431 * std::exp(0.033723 * (313.0 - 330.0)), 1e-6 * 0.0644);
-  EXPECT_NEAR(p.temperature_coefficient, 0.041745 * std::pow(330.0 / 313.0, 0.60873), 1e-6 * 0.0431);
+  EXPECT_NEAR(p.temperature_coefficient, 0.041745 * std::pow(330.0 / 313.0, 0.60873),
+              1e-6 * 0.0431);
   EXPECT_EQ(p.pressure_coefficient, 5.2214e-9);
   EXPECT_EQ(p.speed_exponent, 0.0);
   const QuasiStaticAnalysis a = AnalyzeQuasiStatic(c, QuasiStaticOptions{});
@@ -323,8 +355,9 @@ TEST(QuasiStatic, DeepGroove6305BalancesItsLoadAndRollsNearTheEpicyclicSpeed) {
   }
   EXPECT_GT(most->inner.contact_angle, 0.0);  // the axial load turns the 0° contact
   const double dm = c.geometry.pitch_diameter;
-  const double epicyclic = 0.5 * c.operating.inner_speed *
-                           (1.0 - c.geometry.ball_diameter * std::cos(most->inner.contact_angle) / dm);
+  const double epicyclic =
+      0.5 * c.operating.inner_speed *
+      (1.0 - c.geometry.ball_diameter * std::cos(most->inner.contact_angle) / dm);
   EXPECT_NEAR(s.cage_speed, epicyclic, 5e-3 * epicyclic);
 }
 
