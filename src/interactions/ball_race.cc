@@ -78,7 +78,7 @@ bool MeanPressure(const Lubricant& lub) {
 }
 
 // EvaluateTraction's value on whole arrays of the N·M points, so that the compiler vectorises
-// the arithmetic and the law runs on packets (ContactTractionLaw::Coefficients).
+// the arithmetic and the law runs on packets (ContactTractionLaw::CoefficientsPerSlip).
 void TractionValue(const BallRaceConstants& k, const RaceContactConstants& race,
                    const std::array<double, kTractionInputs>& x,
                    std::array<double, kTractionOutputs>& value) {
@@ -94,7 +94,7 @@ void TractionValue(const BallRaceConstants& k, const RaceContactConstants& race,
   // Offsets o = P − P0 and normals ν (ν_x = 0) of the points, and the per-point terms below:
   // per-thread buffers, so that a call allocates nothing once they have the quadrature's size.
   thread_local Array oy, oz, ny, nz, ox, rx, ry, rz, normal_raw, sy, sz, slip2, slip_speed,
-      pressure, kappa, d_load, f;
+      pressure, kappa_per_slip, d_load, f;
   oy.resize(n), oz.resize(n), ny.resize(n), nz.resize(n);
   for (Eigen::Index i = 0; i < strips; ++i) {
     const StripSurface strip = StripAt(k, race, a, quad.strip_abscissa[i]);
@@ -120,9 +120,9 @@ void TractionValue(const BallRaceConstants& k, const RaceContactConstants& race,
   } else {
     pressure = p_max * Map(quad.pressure_shape.data(), n);
   }
-  law.Coefficients(slip_speed, pressure, &kappa);
+  law.CoefficientsPerSlip(slip_speed, pressure, &kappa_per_slip);
   d_load = (p_max * a * b) * Map(quad.load_weight.data(), n);
-  f = kappa * d_load / slip_speed;  // dF = −f Δv
+  f = kappa_per_slip * d_load;  // dF = −f Δv, f = κ dQ/u_s
   value[0] = -(f * rx).sum();
   value[1] = -(f * sy).sum();
   value[2] = -(f * sz).sum();

@@ -54,20 +54,22 @@ namespace rebdyn {
 
 namespace lubrication_internal {
 
-// asinh(x)/sqrt(1 + x²) and sqrt(1 + x²) elementwise for arrays x ≥ 0 (Eigen's packet log and
-// sqrt, which the compiler vectorises). asinh x = log1p(y), y = x + x²/(1 + q), with log1p by
-// Kahan's identity log1p(y) = log(u) y/(u − 1), u = fl(1 + y) (exact to a few ulp; y where
-// u = 1); entries above 1e8 use ln(2x) + 1/(4x²) (avoids x² overflow).
+// asinh(x)/(sqrt(1 + x²) d) elementwise for arrays x ≥ 0 and d > 0 (Eigen's packet log and
+// sqrt, which the compiler vectorises), with two divisions per entry: asinh x = log1p(y),
+// y = x + x²/(1 + q), q = sqrt(1 + x²), with log1p by Kahan's identity log1p(y) = log(u) y/(u − 1),
+// u = fl(1 + y) (exact to a few ulp; y where u = 1), the quotient by q d taken in the same
+// division; entries above 1e8 use ln(2x) + 1/(4x²) (avoids x² overflow).
 // Per-thread buffers: a call allocates nothing once they have the size of x.
-template <typename ArrayX>
-void AsinhOverRoot(const ArrayX& x, Eigen::ArrayXd* ratio, Eigen::ArrayXd* root) {
-  thread_local Eigen::ArrayXd y, u;
-  *root = (1.0 + x.square()).sqrt();
-  y = x + x.square() / (1.0 + *root);
+template <typename ArrayX, typename ArrayD>
+void AsinhOverRootTimes(const ArrayX& x, const ArrayD& d, Eigen::ArrayXd* out) {
+  thread_local Eigen::ArrayXd root, y, u;
+  root = (1.0 + x.square()).sqrt();
+  y = x + x.square() / (1.0 + root);
   u = 1.0 + y;
-  *ratio = (u == 1.0).select(y, u.log() * y / (u - 1.0)) / *root;
+  const auto exact = u == 1.0;
+  *out = exact.select(y, u.log() * y) / (exact.select(1.0, u - 1.0) * root * d);
   for (Eigen::Index i = 0; i < x.size(); ++i) {
-    if (x(i) > 1e8) (*ratio)(i) = (std::log(2.0 * x(i)) + 0.25 / (x(i) * x(i))) / (*root)(i);
+    if (x(i) > 1e8) (*out)(i) = (std::log(2.0 * x(i)) + 0.25 / (x(i) * x(i))) / (root(i) * d(i));
   }
 }
 
@@ -174,16 +176,17 @@ class Code3ContactLaw {
     return stress_factor_ * root_eta * lubrication_internal::AsinhWithRoot(x, q) / (q * pressure);
   }
 
-  // κ at n points at once (double): what operator() gives, with packet exp, log and sqrt.
-  void Coefficients(const Eigen::ArrayXd& slip_speed, const Eigen::ArrayXd& pressure,
-                    Eigen::ArrayXd* coefficient) const
+  // κ/u_s at n points at once (double): what operator() gives over u_s, with packet exp, log and
+  // sqrt and two divisions per point. [s/m]
+  void CoefficientsPerSlip(const Eigen::ArrayXd& slip_speed, const Eigen::ArrayXd& pressure,
+                           Eigen::ArrayXd* coefficient_per_slip) const
     requires std::is_same_v<T, double>
   {
-    thread_local Eigen::ArrayXd root_eta, x, ratio, root;  // per-thread: no allocation per call
+    thread_local Eigen::ArrayXd root_eta, x, ratio;  // per-thread: no allocation per call
     root_eta = root_viscosity_ * (half_pressure_coefficient_ * pressure).exp();
     x = slip_factor_ * slip_speed * root_eta;
-    lubrication_internal::AsinhOverRoot(x, &ratio, &root);
-    *coefficient = stress_factor_ * root_eta * ratio / pressure;
+    lubrication_internal::AsinhOverRootTimes(x, pressure * slip_speed, &ratio);
+    *coefficient_per_slip = stress_factor_ * root_eta * ratio;
   }
 
   // κ and its partials. With g(X) = asinh(X)/sqrt(1 + X²), g' = (1 − X g)/(1 + X²) and
@@ -414,30 +417,33 @@ class ContactTractionLaw {
            (1.0 - weight_) * GuptaTractionCoefficient(dry_curve_, slip_speed);
   }
 
-  // κ at n points (double): the values of operator(), the code-3 and Gupta laws evaluated on
-  // whole arrays (packet math), the Eyring and limiting-shear laws point by point.
-  void Coefficients(const Eigen::ArrayXd& slip_speed, const Eigen::ArrayXd& pressure,
-                    Eigen::ArrayXd* coefficient) const
+  // κ/u_s at n points (double) [s/m]: the values of operator() over u_s, the code-3 and Gupta
+  // laws evaluated on whole arrays (packet math), the Eyring and limiting-shear laws point by
+  // point.
+  void CoefficientsPerSlip(const Eigen::ArrayXd& slip_speed, const Eigen::ArrayXd& pressure,
+                           Eigen::ArrayXd* coefficient_per_slip) const
     requires std::is_same_v<T, double>
   {
     auto gupta = [&](const GuptaCurveCoefficients& c) -> Eigen::ArrayXd {
-      return (c.a + c.b * slip_speed) * (-c.c * slip_speed).exp() + c.d;
+      return ((c.a + c.b * slip_speed) * (-c.c * slip_speed).exp() + c.d) / slip_speed;
     };
     if (weight_ <= 0.0) {
-      *coefficient = gupta(dry_curve_);
+      *coefficient_per_slip = gupta(dry_curve_);
       return;
     }
     if (code3_) {
-      code3_->Coefficients(slip_speed, pressure, coefficient);
+      code3_->CoefficientsPerSlip(slip_speed, pressure, coefficient_per_slip);
     } else if (lubricant_.traction_model == TractionModel::kGuptaCurve) {
-      *coefficient = gupta(lubricant_.gupta_curve);
+      *coefficient_per_slip = gupta(lubricant_.gupta_curve);
     } else {
-      coefficient->resize(slip_speed.size());
+      coefficient_per_slip->resize(slip_speed.size());
       for (Eigen::Index i = 0; i < slip_speed.size(); ++i) {
-        (*coefficient)(i) = Lubricated(slip_speed(i), pressure(i));
+        (*coefficient_per_slip)(i) = Lubricated(slip_speed(i), pressure(i)) / slip_speed(i);
       }
     }
-    if (weight_ < 1.0) *coefficient = weight_ * *coefficient + (1.0 - weight_) * gupta(dry_curve_);
+    if (weight_ < 1.0) {
+      *coefficient_per_slip = weight_ * *coefficient_per_slip + (1.0 - weight_) * gupta(dry_curve_);
+    }
   }
 
   // κ and its partials at (u_s, p) (double): the EHL law's own, blended like the values, with

@@ -570,16 +570,16 @@ NewtonResult PseudoStep(const QuasiStaticProblem& problem, const BearingModel& m
 // steady problem takes over once ‖F‖ is small. With `iterations` > 0 each pseudo-step takes that
 // many Newton iterations, and the first step that fails returns false (the caller starts over
 // with converged steps); with 0 each step is solved to convergence and a failed one is retried
-// with Δτ/4, up to pseudo_max_failures times (then it throws).
+// with Δτ/4, up to pseudo_max_failures times (then it throws). first_step: Δτ_0 [s].
 bool PseudoTransient(QuasiStaticProblem& problem, const BearingModel& model,
-                     const QuasiStaticOptions& options, int iterations, Eigen::VectorXd* x,
-                     QuasiStaticSolution* sol) {
+                     const QuasiStaticOptions& options, int iterations, double first_step,
+                     Eigen::VectorXd* x, QuasiStaticSolution* sol) {
   Eigen::VectorXd previous = *x;
   Eigen::VectorXd f;
   const Eigen::VectorXd f_scale = ResidualScale(problem, model);
   problem.Residual(*x, &f);
   double norm = f.cwiseProduct(f_scale).lpNorm<Eigen::Infinity>();
-  double dt = options.pseudo_time_step;
+  double dt = first_step;
   int failures = 0;
   while (norm > options.pseudo_switch_residual && sol->pseudo_steps < options.pseudo_max_steps) {
     problem.SetPseudoTransient(&previous, dt);
@@ -755,8 +755,8 @@ QuasiStaticSolution SolveQuasiStatic(const BearingModel& model, const QuasiStati
     const Eigen::VectorXd race_start = xt;
     bool solved = false;
     if (options.pseudo_newton_iterations > 0 &&
-        PseudoTransient(*problem_ptr, model, options, options.pseudo_newton_iterations, &xt,
-                        &sol)) {
+        PseudoTransient(*problem_ptr, model, options, options.pseudo_newton_iterations,
+                        options.short_pseudo_time_step, &xt, &sol)) {
       try {
         sol.newton = Solve(problem, model, options, &xt, problem.stage());
         solved = true;
@@ -767,7 +767,7 @@ QuasiStaticSolution SolveQuasiStatic(const BearingModel& model, const QuasiStati
     if (!solved) {
       xt = race_start;
       sol.pseudo_steps = 0;
-      PseudoTransient(*problem_ptr, model, options, 0, &xt, &sol);
+      PseudoTransient(*problem_ptr, model, options, 0, options.pseudo_time_step, &xt, &sol);
       sol.newton = Solve(problem, model, options, &xt, problem.stage());
       sol.total_iterations += sol.newton.iterations;
     }

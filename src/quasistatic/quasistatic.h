@@ -51,7 +51,8 @@ struct QuasiStaticOptions {
   bool cage_drag{true};  // land drag and cage churning (traction hypothesis)
   // Pseudo-transient continuation of the traction hypothesis: first pseudo-time step and the
   // step at which the steady problem takes over [s].
-  double pseudo_time_step{1e-6};
+  double pseudo_time_step{1e-6};        // first step of the converged-steps path [s]
+  double short_pseudo_time_step{1e-5};  // first step of the short-steps path [s]
   double pseudo_switch_residual{1e-6};  // scaled ‖F‖∞ below which plain Newton takes over [-]
   int pseudo_max_steps{400};
   // Newton iterations per pseudo-transient step; 0: each step solved to convergence (the

@@ -40,16 +40,20 @@ BENCHMARK_CAPTURE(BM_QuasiStatic, traction_24x4, SpeedHypothesis::kTraction, 24,
 BENCHMARK_CAPTURE(BM_QuasiStatic, traction_8x2, SpeedHypothesis::kTraction, 8, 2)
     ->Unit(benchmark::kMillisecond);
 
-// Pseudo-transient settings of the traction solution (issue 11 target: ≤ 50 ms): the initial
-// pseudo-time step Δτ_0 [s] and the scaled residual at which plain Newton takes over; counters
+// Pseudo-transient settings of the traction solution (issue 11 target: ≤ 50 ms): Newton
+// iterations per pseudo-step (0: each solved to convergence, the fallback path), the initial
+// pseudo-time step Δτ_0 [s] of that path and the scaled residual at which plain Newton takes
+// over; counters
 // give the iterations and the largest change of a ball load and of the cage speed against the
 // default settings' solution (relative), so that a faster setting shows what it costs.
-void BM_PseudoTransient(benchmark::State& state, double time_step, double switch_residual) {
+void BM_PseudoTransient(benchmark::State& state, int iterations, double time_step,
+                        double switch_residual) {
   const BearingCase c = ReadCaseFile(kCase);
   const BearingModel model(c, QuasiStaticModelOptions(c));
   const QuasiStaticSolution reference = SolveQuasiStatic(model, QuasiStaticOptions{});
   QuasiStaticOptions options;
-  options.pseudo_time_step = time_step;
+  options.pseudo_newton_iterations = iterations;
+  (iterations > 0 ? options.short_pseudo_time_step : options.pseudo_time_step) = time_step;
   options.pseudo_switch_residual = switch_residual;
   QuasiStaticSolution s;
   for (auto _ : state) {
@@ -73,19 +77,17 @@ void BM_PseudoTransient(benchmark::State& state, double time_step, double switch
       std::fabs(s.cage_speed - reference.cage_speed) / reference.cage_speed;
 }
 
-BENCHMARK_CAPTURE(BM_PseudoTransient, default, 1e-6, 1e-6)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_PseudoTransient, dt_1e-5, 1e-5, 1e-6)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_PseudoTransient, dt_1e-4, 1e-4, 1e-6)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_PseudoTransient, switch_1e-4, 1e-6, 1e-4)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_PseudoTransient, dt_1e-5_switch_1e-4, 1e-5, 1e-4)
+BENCHMARK_CAPTURE(BM_PseudoTransient, default, 1, 1e-5, 1e-6)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PseudoTransient, converged_steps, 0, 1e-6, 1e-6)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_PseudoTransient, dt_1e-4_switch_1e-3, 1e-4, 1e-3)
+BENCHMARK_CAPTURE(BM_PseudoTransient, dt_1e-6, 1, 1e-6, 1e-6)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PseudoTransient, dt_1e-4, 1, 1e-4, 1e-6)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PseudoTransient, switch_1e-4, 1, 1e-5, 1e-4)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PseudoTransient, two_iterations, 2, 1e-5, 1e-6)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_PseudoTransient, dt_1e-3_switch_1e-3, 1e-3, 1e-3)
+BENCHMARK_CAPTURE(BM_PseudoTransient, converged_dt_1e-4, 0, 1e-4, 1e-6)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_PseudoTransient, dt_1e-3_switch_1e-2, 1e-3, 1e-2)
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_PseudoTransient, dt_1e-2_switch_1e-2, 1e-2, 1e-2)
+BENCHMARK_CAPTURE(BM_PseudoTransient, converged_dt_1e-3_switch_1e-2, 0, 1e-3, 1e-2)
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -140,8 +140,8 @@ TEST(QuasiStatic, TractionSolutionConvergesOverSpeedsAndLoads) {
 
 // The pseudo-transient continuation with one Newton iteration per step (the default) reaches
 // the solution of the one that solves every step to convergence, in fewer iterations; where a
-// short step fails (a first step of 1e-4 s on the engine case), it starts over with converged
-// steps and gives exactly their solution.
+// short step fails (a first short step of 1e-4 s on the engine case), it starts over with
+// converged steps and gives exactly their solution.
 TEST(QuasiStatic, ShortPseudoTransientStepsReachTheConvergedStepsSolution) {
   const BearingCase c = EngineCase(18000, 4500, 20000);
   const BearingModel model(c, QuasiStaticModelOptions(c));
@@ -155,10 +155,9 @@ TEST(QuasiStatic, ShortPseudoTransientStepsReachTheConvergedStepsSolution) {
     EXPECT_NEAR(b.balls[j].inner.load, a.balls[j].inner.load, 1e-9 * a.balls[j].inner.load) << j;
     EXPECT_NEAR(b.balls[j].orbital_speed, a.balls[j].orbital_speed, 1e-10 * a.cage_speed) << j;
   }
-  converged.pseudo_time_step = 1e-4;
   QuasiStaticOptions fallback;
-  fallback.pseudo_time_step = 1e-4;
-  const QuasiStaticSolution d = SolveQuasiStatic(model, converged);
+  fallback.short_pseudo_time_step = 1e-4;
+  const QuasiStaticSolution& d = a;
   const QuasiStaticSolution e = SolveQuasiStatic(model, fallback);
   EXPECT_GT(e.total_iterations, d.total_iterations);  // the failed short steps cost iterations
   EXPECT_EQ(e.pseudo_steps, d.pseudo_steps);
