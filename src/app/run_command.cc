@@ -342,7 +342,7 @@ CheckpointOwner DynamicRun::Owner() const {
   o.rtol = integrator_options_.rtol;
   o.output_interval = dt_out_;
   o.output_digits = options_.output_digits;
-  o.state_layout = DescribeStateLayout(formulation_->layout());
+  o.state_layout = formulation_->layout().Describe();
   o.state_size = formulation_->layout().size();
   o.workspace_size = static_cast<std::int64_t>(formulation_->Workspace().size());
   return o;

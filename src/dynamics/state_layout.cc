@@ -59,4 +59,10 @@ std::string StateLayout::Name(int index) const {
   return std::string("outer_ring.") + kRing[index - OuterRing()];
 }
 
+std::string StateLayout::Describe() const {
+  return std::to_string(balls()) + " balls x " + std::to_string(per_ball()) + ", cage " +
+         std::to_string(kCageSize) + ", inner ring " + std::to_string(ring_size()) +
+         (free_outer_ring() ? ", outer ring " + std::to_string(outer_ring_size()) : std::string());
+}
+
 }  // namespace rebdyn

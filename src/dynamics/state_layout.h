@@ -78,6 +78,9 @@ class StateLayout {
   int Spin() const { return kind_ == FormulationKind::kFull ? 6 : 2; }
   int Axial() const;   // x
   int Radial() const;  // r
+  // "18 balls x 7, cage 13, inner ring 0" (", outer ring 10" when it is free): the slices, as
+  // checkpoints record them (Checkpoint::state_layout).
+  std::string Describe() const;
   int AxialRate() const { return kind_ == FormulationKind::kFull ? 3 : -1; }
   int RadialRate() const { return kind_ == FormulationKind::kFull ? 4 : -1; }
   // Entries of the cage and rings (the border of the Jacobian) [-].

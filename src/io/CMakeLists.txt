@@ -1,9 +1,11 @@
 # File formats only: case and lubricant files, the quasi-static report, time series (HDF5,
-# CSV), run summary, checkpoint, atomic writes and the run folder's lock.
+# CSV), run summary, checkpoint, atomic writes and the run folder's lock. Not linked to the
+# dynamics library: the checkpoint's RunStatistics is a header of plain numbers
+# (src/dynamics/run_statistics.h), so the readers' tests and fuzzers build without it.
 rebdyn_library(io SOURCES yaml_fields.cc case_reader.cc quasistatic_report.cc lubricant_writer.cc
   bearing_measurements.cc
   time_series.cc run_summary.cc checkpoint.cc atomic_write.cc run_folder.cc
-  DEPS rebdyn::dynamics rebdyn::quasistatic rebdyn::model rebdyn::contact rebdyn::base
+  DEPS rebdyn::quasistatic rebdyn::model rebdyn::contact rebdyn::base
        yaml-cpp nlohmann_json::nlohmann_json HDF5::HDF5 hdf5::hdf5_hl)
 # Where FindLubricantFile looks after the case's folder and the environment: the installed
 # share/rebdyn (data/ is installed there) and the source tree's data/.

@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <fstream>
 #include <limits>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <regex>
 #include <sstream>
 
@@ -146,14 +146,6 @@ std::string CaseTextHash(std::string_view text) {
   return std::string("fnv1a64:") + hex;
 }
 
-std::string DescribeStateLayout(const StateLayout& layout) {
-  return std::to_string(layout.balls()) + " balls x " + std::to_string(layout.per_ball()) +
-         ", cage " + std::to_string(StateLayout::kCageSize) + ", inner ring " +
-         std::to_string(layout.ring_size()) +
-         (layout.free_outer_ring() ? ", outer ring " + std::to_string(layout.outer_ring_size())
-                                   : std::string());
-}
-
 const char* RebdynVersion() { return REBDYN_VERSION; }
 const char* RebdynGitCommit() { return REBDYN_GIT_COMMIT; }
 
@@ -184,10 +176,10 @@ Checkpoint ParseCheckpoint(const std::string& text, const std::filesystem::path&
     const std::string number =
         open == std::string::npos ? "" : what.substr(open + 1, what.rfind('\'') - open - 1);
     const size_t at = number.empty() ? std::string::npos : text.find(number);
-    ThrowProblems(path, {"not a checkpoint: the number " + number.substr(0, 40) +
-                         " is beyond the range of a double, at " +
-                         ParseStop(text, at == std::string::npos ? text.size() : at) +
-                         " (an edited file)"});
+    ThrowProblems(
+        path, {"not a checkpoint: the number " + number.substr(0, 40) +
+               " is beyond the range of a double, at " +
+               ParseStop(text, at == std::string::npos ? text.size() : at) + " (an edited file)"});
   }
   if (!j.is_object() || !j.contains("schema")) {
     ThrowProblems(path, {"schema: missing, expected \"" + std::string(kSchema) +
@@ -309,12 +301,13 @@ void CheckCheckpointFitsRun(const Checkpoint& c, const RunGrid& grid,
     const auto cage = column(ids.cage_angular_velocity_x);
     const auto slip = column(ids.load_slip_integral);
     if (pocket && land && cage && slip) {
-      const size_t peaks =
-          series.channels()[*pocket].width() + series.channels()[*land].width();
+      const size_t peaks = series.channels()[*pocket].width() + series.channels()[*land].width();
       if (c.interval_peaks.size() != peaks) {
         problems.push_back("interval_peaks has " + std::to_string(c.interval_peaks.size()) +
-                           " entries, expected " + std::to_string(peaks) + " (a pocket's and a "
-                           "land's per column of " + kTimeSeriesFileName + ")");
+                           " entries, expected " + std::to_string(peaks) +
+                           " (a pocket's and a "
+                           "land's per column of " +
+                           kTimeSeriesFileName + ")");
       }
       RunStatistics rows;
       constexpr std::int64_t kBlock = 4096;
@@ -339,8 +332,7 @@ void CheckCheckpointFitsRun(const Checkpoint& c, const RunGrid& grid,
       };
       same("max_pocket_force", RoundToStored(c.statistics.max_pocket_force, bits),
            rows.max_pocket_force);
-      same("max_land_force", RoundToStored(c.statistics.max_land_force, bits),
-           rows.max_land_force);
+      same("max_land_force", RoundToStored(c.statistics.max_land_force, bits), rows.max_land_force);
       same("cage_speed_sum", c.statistics.cage_speed_sum, rows.cage_speed_sum);
       same("load_slip_integral", RoundToStored(c.statistics.load_slip_integral, bits),
            rows.load_slip_integral);

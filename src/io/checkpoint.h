@@ -9,7 +9,7 @@
 //   what it belongs to, each compared with the resuming run (CheckpointMismatches):
 //     rebdyn_version, case_hash (CaseTextHash of the case file's full text), formulation,
 //     integrator, rtol, output_interval [s] (--output-interval or solver.output_interval × T*),
-//     state_layout (DescribeStateLayout), state_size (entries of y and of yp), workspace_size;
+//     state_layout (StateLayout::Describe), state_size (entries of y and of yp), workspace_size;
 //   case_file (where the hashed text was read; named in messages, a moved case file resumes);
 //   time [s] (of the last row kept), rows, tau, k_next, boundary, y [state_size],
 //   yp [state_size], workspace [workspace_size], statistics {RunStatistics fields},
@@ -26,8 +26,7 @@
 #include <string_view>
 #include <vector>
 
-#include "src/dynamics/observables.h"
-#include "src/dynamics/state_layout.h"
+#include "src/dynamics/run_statistics.h"
 #include "src/io/time_series.h"
 #include "src/numerics/time_integrator.h"
 
@@ -44,7 +43,7 @@ struct CheckpointOwner {
   double rtol{};               // [-]
   double output_interval{};    // [s] between output rows
   int output_digits{16};       // significant digits of timeseries.h5 (--output-digits)
-  std::string state_layout;    // DescribeStateLayout
+  std::string state_layout;    // StateLayout::Describe
   std::int64_t state_size{};   // entries of y (and of yp)
   std::int64_t workspace_size{};
 };
@@ -68,8 +67,6 @@ struct Checkpoint {
 // "fnv1a64:<16 hex digits>" of a case file's bytes (FNV-1a, 64 bit: an identity, not a
 // signature).
 std::string CaseTextHash(std::string_view text);
-// "18 balls x 7, cage 13, inner ring 0": the slices of StateLayout.
-std::string DescribeStateLayout(const StateLayout& layout);
 // The version of this build (CMake's PROJECT_VERSION).
 const char* RebdynVersion();
 // The git commit the build was configured at (12 hex digits, or "unknown").
