@@ -586,9 +586,9 @@ bool PseudoTransient(QuasiStaticProblem& problem, const BearingModel& model,
     const NewtonResult step = PseudoStep(problem, model, options, iterations, x);
     sol->total_iterations += step.iterations;
     if (!step.converged) {
-      if (iterations > 0) return false;
-      if (++failures > options.pseudo_max_failures) {
-        problem.SetPseudoTransient(nullptr, 0.0);
+      if (iterations > 0 || ++failures > options.pseudo_max_failures) {
+        problem.SetPseudoTransient(nullptr, 0.0);  // it points to `previous`
+        if (iterations > 0) return false;
         throw SolverError(SolveFailure(problem.stage(), step));
       }
       dt *= 0.25;
@@ -759,10 +759,11 @@ QuasiStaticSolution SolveQuasiStatic(const BearingModel& model, const QuasiStati
                         options.short_pseudo_time_step, &xt, &sol)) {
       try {
         sol.newton = Solve(problem, model, options, &xt, problem.stage());
+        sol.total_iterations += sol.newton.iterations;
         solved = true;
       } catch (const SolverError&) {
+        // the steady solve after the short steps failed: start over below
       }
-      sol.total_iterations += sol.newton.iterations;
     }
     if (!solved) {
       xt = race_start;
