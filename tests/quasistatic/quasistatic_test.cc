@@ -140,10 +140,12 @@ TEST(QuasiStatic, TractionSolutionConvergesOverSpeedsAndLoads) {
 
 // The pseudo-transient continuation with one Newton iteration per step (the default) reaches
 // the solution of the one that solves every step to convergence, in fewer iterations; where a
-// short step fails (a first short step of 1e-4 s on the engine case), it starts over with
+// short step fails (a first short step of 1e-3 s on the engine case), it starts over with
 // converged steps and gives exactly their solution.
 TEST(QuasiStatic, ShortPseudoTransientStepsReachTheConvergedStepsSolution) {
-  const BearingCase c = EngineCase(18000, 4500, 20000);
+  BearingCase c = EngineCase(18000, 4500, 20000);
+  c.solver.traction_strips = 8;  // the paths do not need the converged quadrature (and the
+  c.solver.traction_points = 2;  // test runs under the sanitizers in CI)
   const BearingModel model(c, QuasiStaticModelOptions(c));
   QuasiStaticOptions converged;
   converged.pseudo_newton_iterations = 0;
@@ -156,7 +158,7 @@ TEST(QuasiStatic, ShortPseudoTransientStepsReachTheConvergedStepsSolution) {
     EXPECT_NEAR(b.balls[j].orbital_speed, a.balls[j].orbital_speed, 1e-10 * a.cage_speed) << j;
   }
   QuasiStaticOptions fallback;
-  fallback.short_pseudo_time_step = 1e-4;
+  fallback.short_pseudo_time_step = 1e-3;
   const QuasiStaticSolution& d = a;
   const QuasiStaticSolution e = SolveQuasiStatic(model, fallback);
   EXPECT_GT(e.total_iterations, d.total_iterations);  // the failed short steps cost iterations
