@@ -55,9 +55,11 @@ struct QuasiStaticOptions {
   double short_pseudo_time_step{1e-5};  // first step of the short-steps path [s]
   double pseudo_switch_residual{1e-6};  // scaled ‖F‖∞ below which plain Newton takes over [-]
   int pseudo_max_steps{400};
-  // Newton iterations per pseudo-transient step; 0: each step solved to convergence (the
-  // fallback when a short step fails) [-]
-  int pseudo_newton_iterations{1};
+  // Newton iterations per pseudo-transient step (> 0: short steps from short_pseudo_time_step,
+  // with the converged path as the fallback); 0, the default: each step solved to convergence.
+  // Short steps take the engine case's start from 152 to 47 iterations but some of the test
+  // cases to 3-4 times their converged-path cost (2026-12-21, issue 11), so they are an option.
+  int pseudo_newton_iterations{0};
   int pseudo_max_failures{20};
   NewtonOptions newton;
 

@@ -77,8 +77,8 @@ void BM_PseudoTransient(benchmark::State& state, int iterations, double time_ste
       std::fabs(s.cage_speed - reference.cage_speed) / reference.cage_speed;
 }
 
-BENCHMARK_CAPTURE(BM_PseudoTransient, default, 1, 1e-5, 1e-6)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_PseudoTransient, converged_steps, 0, 1e-6, 1e-6)
+BENCHMARK_CAPTURE(BM_PseudoTransient, default, 0, 1e-6, 1e-6)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PseudoTransient, short_steps, 1, 1e-5, 1e-6)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_PseudoTransient, dt_1e-6, 1, 1e-6, 1e-6)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_PseudoTransient, dt_1e-4, 1, 1e-4, 1e-6)->Unit(benchmark::kMillisecond);

@@ -96,8 +96,7 @@ class FoldDae : public DaeSystem {
     values[pattern_.Offset(1, 1)] = 1.0 - 3.0 * y[1] * y[1];
   }
   // The jump: u moved 1e-3 ahead, z to the one real root there (by Newton from z = 2).
-  bool RejoinAlgebraic(double* t, double t_max, double* y, double* yp,
-                       std::string* note) override {
+  bool RejoinAlgebraic(double* t, double t_max, double* y, double* yp, std::string* note) override {
     if (!rejoins_) return false;
     const double d = std::min(1e-3, 0.5 * (t_max - *t));
     *t += d;
@@ -272,8 +271,7 @@ TEST(BearingDae, CompleteBalanceStartsAtTheQuasiStaticState) {
   // Measured 1.5e-5 against 2.0e-2: what is left is the ball's weight (0.27 N = 1.5e-5 F*), which
   // the quasi-static balance leaves out.
   EXPECT_LT(g_complete, 1e-3 * g_rapidreb);
-  EXPECT_EQ(complete.system().prescribed_ring_position(),
-            complete.qs.ring_displacement.head<3>());
+  EXPECT_EQ(complete.system().prescribed_ring_position(), complete.qs.ring_displacement.head<3>());
   IntegratorState s;
   complete.Start(1e-6, &s);
   EXPECT_LT(complete.dae->ConstraintResidual(0.0, s.y), 1e-7);
@@ -534,8 +532,13 @@ TEST(BearingDae, RestartsOnAnotherBranchWhereABallsEquilibriumEnds) {
   // with negative real part: the branch a relaxing ball stays on).
   const BearingCase c =
       ReadCaseFile(std::string(REBDYN_SOURCE_DIR) + "/data/cases/deep_groove_6305.yaml");
+  // The trajectory to the fold is chaotic (the pocket impacts): it is pinned by its start, the
+  // quasi-static solution with short pseudo-transient steps (from which ball 6 reaches the fold;
+  // from the default path's start, equal to 1e-10, it does not within 330 T*).
   const BearingModel model(c, QuasiStaticModelOptions(c));
-  const QuasiStaticSolution qs = SolveQuasiStatic(model);
+  QuasiStaticOptions start;
+  start.pseudo_newton_iterations = 1;
+  const QuasiStaticSolution qs = SolveQuasiStatic(model, start);
   DaeFormulation dae(model, DynamicsOptions{}, qs);
   IntegratorOptions o;
   o.rtol = c.solver.rtol;

@@ -138,7 +138,7 @@ TEST(QuasiStatic, TractionSolutionConvergesOverSpeedsAndLoads) {
   }
 }
 
-// The pseudo-transient continuation with one Newton iteration per step (the default) reaches
+// The pseudo-transient continuation with one Newton iteration per step (an option) reaches
 // the solution of the one that solves every step to convergence, in fewer iterations; where a
 // short step fails (a first short step of 1e-3 s on the engine case), it starts over with
 // converged steps and gives exactly their solution.
@@ -150,14 +150,16 @@ TEST(QuasiStatic, ShortPseudoTransientStepsReachTheConvergedStepsSolution) {
   QuasiStaticOptions converged;
   converged.pseudo_newton_iterations = 0;
   const QuasiStaticSolution a = SolveQuasiStatic(model, converged);
-  const QuasiStaticSolution b = SolveQuasiStatic(model);
+  QuasiStaticOptions short_steps;
+  short_steps.pseudo_newton_iterations = 1;
+  const QuasiStaticSolution b = SolveQuasiStatic(model, short_steps);
   EXPECT_LT(b.total_iterations, a.total_iterations / 2) << a.total_iterations;
   EXPECT_NEAR(b.cage_speed, a.cage_speed, 1e-10 * a.cage_speed);
   for (size_t j = 0; j < a.balls.size(); ++j) {
     EXPECT_NEAR(b.balls[j].inner.load, a.balls[j].inner.load, 1e-9 * a.balls[j].inner.load) << j;
     EXPECT_NEAR(b.balls[j].orbital_speed, a.balls[j].orbital_speed, 1e-10 * a.cage_speed) << j;
   }
-  QuasiStaticOptions fallback;
+  QuasiStaticOptions fallback = short_steps;
   fallback.short_pseudo_time_step = 1e-3;
   const QuasiStaticSolution& d = a;
   const QuasiStaticSolution e = SolveQuasiStatic(model, fallback);
